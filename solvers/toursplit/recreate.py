@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import njit
+from coroute.jit import njit
 
 
 @njit

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import njit
+from coroute.jit import njit
 from .data import INF, SplitData
 
 #: Marks the "nothing flown yet" state (vehicles at the depot, the start battery).

@@ -1,8 +1,9 @@
 """Numba's ``njit`` when numba is installed, else a no-op decorator (same results, slower).
 
-The split dynamic program and the ruin-and-recreate kernels are tight scalar loops over
-small arrays: numba runs them 50-100x faster than CPython. The package stays importable
-and correct without it, so numba is a speed dependency, never a correctness one.
+Solver kernels (toursplit's split and ruin-and-recreate, exact's pricing) are tight scalar
+loops over arrays: numba runs them 50-100x faster than CPython. Nothing in ``import
+coroute`` imports this module; solvers that do stay correct without numba, so it is a
+speed dependency, never a correctness one.
 """
 
 from __future__ import annotations
