@@ -67,7 +67,8 @@ def _stdout_silenced():
 class Master:
     """The MILP over a column set; :meth:`solve` proves an optimum or returns the best plan and bound."""
 
-    def __init__(self, instance: Instance, columns: Columns, *, seed: int = 0, log: bool = False):
+    def __init__(self, instance: Instance, columns: Columns, *, seed: int = 0, log: bool = False,
+                 cover_cuts=(), separate_rounds: int = 50):
         self.instance, self.columns = instance, columns
         self.seed, self.log = int(seed), bool(log)
         self.rnps = list(instance.rnp_indices)
@@ -129,6 +130,25 @@ class Master:
         # Cuts for single RNPs always; for every set of them when there are few RNPs.
         sizes = range(1, len(self.non_root) + 1) if len(self.non_root) <= ALL_CUTS_UP_TO else range(1, 2)
         self._add_cuts(frozenset(nodes) for size in sizes for nodes in itertools.combinations(self.non_root, size))
+        # Cover-connectivity cuts (:mod:`.cuts`): given ones now, violated ones separated at the LP.
+        self.separate_rounds = int(separate_rounds)
+        self.start_pos = np.where(columns.first, -1, [self.rnp_pos[int(v)] for v in columns.start]).astype(np.int64)
+        self.end_pos = np.array([self.rnp_pos[int(v)] for v in columns.end], dtype=np.int64)
+        self.cover_cuts: list[tuple[int, int]] = []
+        self.add_cover_cuts(cover_cuts)
+
+    def add_cover_cuts(self, new) -> None:
+        """Add cover-connectivity cuts ``(bit, mask over RNP positions)`` as rows."""
+        from . import cuts
+
+        new = [c for c in new if c not in set(self.cover_cuts)]
+        if not new:
+            return
+        coef = cuts.coefficients(self.start_pos, self.end_pos, self.columns.cover, new)
+        for k in range(len(new)):
+            idx = np.flatnonzero(coef[k]).tolist()
+            self.rows.append((idx, [1.0] * len(idx), 1.0, math.inf))
+        self.cover_cuts.extend(new)
 
     # ------------------------------------------------------------------ model building
     def _cut_rows(self, nodes: frozenset[int]):
@@ -255,7 +275,35 @@ class Master:
 
     # ------------------------------------------------------------------ solving
     def relaxation(self, time_limit_s: float | None = None) -> tuple[float, np.ndarray | None]:
-        """The LP relaxation (HiGHS): its value and the columns' reduced costs (``-inf, None`` if unsolved)."""
+        """The LP relaxation (HiGHS) with separated cover-connectivity cuts.
+
+        Returns its value and the columns' reduced costs (``-inf, None`` if unsolved).
+        Each round adds the cuts violated at the LP point (:mod:`.cuts`), up to
+        ``separate_rounds`` rounds or the time limit.
+        """
+        from . import cuts
+
+        started = time.perf_counter()
+        root = None if self.sigma else self.rnp_pos[self.depot]
+        value, reduced = -math.inf, None
+        for _ in range(self.separate_rounds + 1):
+            left = None if time_limit_s is None else time_limit_s - (time.perf_counter() - started)
+            if left is not None and left <= 0:
+                break
+            solved = self._solve_lp(left)
+            if solved is None:
+                break
+            value, reduced, x = solved
+            new = cuts.separate(self.start_pos, self.end_pos, self.columns.cover, x[: self.n_cols],
+                                n_rnps=len(self.rnps), root_pos=root, n_bits=len(self.columns.bits.node_of),
+                                known=self.cover_cuts)
+            if not new:
+                break
+            self.add_cover_cuts(new)
+        return value, reduced
+
+    def _solve_lp(self, time_limit_s: float | None):
+        """One LP solve: ``(value, reduced costs, x)``, or None when HiGHS did not finish."""
         import highspy
 
         matrix, lower, upper = self._matrix(np.arange(self.n_vars))
@@ -280,9 +328,10 @@ class Master:
             h.setOptionValue("time_limit", max(1e-3, float(time_limit_s)))
         h.run()
         if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
-            return -math.inf, None
+            return None
+        sol = h.getSolution()
         value = h.getInfo().objective_function_value
-        return value, np.asarray(h.getSolution().col_dual)[: self.n_cols]
+        return value, np.asarray(sol.col_dual)[: self.n_cols], np.asarray(sol.col_value)
 
     def _mip(self, keep: np.ndarray, deadline: float | None, hint: np.ndarray | None = None):
         """SCIP over the kept columns, with lazy connectivity cuts.
