@@ -197,7 +197,11 @@ def test_too_large_falls_back_to_subset_bound(monkeypatch):
             raise TooLarge("forced")
         return real(instance, **kw)
 
+    def refuse_space(instance, **kw):
+        raise TooLarge("forced")
+
     monkeypatch.setattr(exact, "enumerate_columns", refuse_full)
+    monkeypatch.setattr("solvers.exact.colgen.SortieSpace", refuse_space)
     result = exact.solve(inst, stop=TimeLimit(60))
     assert result.status == Status.TIMEOUT and result.evaluation.feasible
     assert "subset bound" in result.info["method"]

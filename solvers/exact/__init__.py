@@ -3,8 +3,12 @@
 The mission is a walk of sorties from the depot; a sortie's cost depends only on its
 start RNP, its end RNP and the targets it covers (:mod:`.columns`). The solver enumerates
 every non-dominated sortie column with a dynamic program and solves a MILP over them
-(:mod:`.master`): cover every target, chain the sorties into one trail from the depot. The
-formulation and the argument for its exactness are in ``docs/exact.md``.
+(:mod:`.master`): cover every target, chain the sorties into one trail from the depot,
+with the cover-connectivity cuts of :mod:`.cuts`. When the columns are too many to list
+(paper U30G10), it prices them instead (:mod:`.space`): column generation gives the LP
+bound and its duals, and only the columns whose reduced cost fits in the gap to the
+incumbent are listed for the MILP (:mod:`.colgen`). The formulation and the argument for
+its exactness are in ``docs/exact.md``.
 
 Registered as the ``exact`` solver and the ``exact`` bound provider.
 """
@@ -27,7 +31,7 @@ from .relaxation import flight_bound, subset_bound
 __all__ = ["solve", "lower_bound", "SOLVER_VERSION"]
 
 #: Version tag recorded with best-known solutions.
-SOLVER_VERSION = f"exact-1 (coroute {coroute_version})"
+SOLVER_VERSION = f"exact-2 (coroute {coroute_version})"
 
 
 def _check(instance: Instance) -> None:
@@ -100,11 +104,7 @@ def solve(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None =
     try:
         columns = enumerate_columns(instance, deadline=deadline)
     except (OutOfTime, TooLarge) as why:
-        # Too large to enumerate: the incumbent, and the bound of AOI subsets solved exactly.
-        bound, steps = subset_bound(instance, deadline=deadline, seed=seed)
-        info["method"] = f"subset bound ({why})"
-        info["subsets"] = steps
-        return result(incumbent, max(bound, flight_bound(instance)), limit is not None)
+        return _solve_large(instance, incumbent, deadline, seed, log, info, trace, started, result, why)
     info["columns"] = len(columns)
     info["enumeration_s"] = time.perf_counter() - started
     from .master import Master
@@ -125,12 +125,37 @@ def solve(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None =
     return result(best, bound, not proven)
 
 
+def _solve_large(instance, incumbent, deadline, seed, log, info, trace, started, result, why):
+    """Too many columns to list: price and enumerate (:mod:`.colgen`), else the subset bound."""
+    from .colgen import solve_by_pricing
+
+    try:
+        if incumbent is None:
+            raise TooLarge("no incumbent to seed column generation")
+        plan, bound, proven, more = solve_by_pricing(instance, incumbent, deadline=deadline, seed=seed, log=log)
+    except (OutOfTime, TooLarge) as why_not:
+        # Not even the factored space fits: the incumbent, and the bound of AOI subsets solved exactly.
+        bound, steps = subset_bound(instance, deadline=deadline, seed=seed)
+        info["method"] = f"subset bound ({why}; {why_not})"
+        info["subsets"] = steps
+        return result(incumbent, max(bound, flight_bound(instance)), deadline is not None)
+    info["method"] = f"price and enumerate ({why})"
+    info.update(more)
+    best = _better(instance, plan, incumbent)
+    if best is not None and best is plan:
+        trace.append(TracePoint(time.perf_counter() - started, 1, evaluate(instance, plan).mission_time_s))
+    bound = max(bound, flight_bound(instance)) if math.isfinite(bound) else flight_bound(instance)
+    return result(best, bound, not proven)
+
+
 def lower_bound(instance: Instance, *, time_limit_s: float | None = None) -> float:
     """A valid lower bound on the mission time of ``instance`` (seconds).
 
     The best of: the flight bound of :mod:`.relaxation` (always), and the dual bound of
     the master MILP over all sortie columns when they can be enumerated in the time, or
-    else the bounds of growing AOI subsets solved exactly (:func:`.relaxation.subset_bound`).
+    else price and enumerate from the greedy plan (:mod:`.colgen`: at least the
+    column-generation LP bound), or else the bounds of growing AOI subsets solved exactly
+    (:func:`.relaxation.subset_bound`).
 
     Parameters
     ----------
@@ -148,7 +173,13 @@ def lower_bound(instance: Instance, *, time_limit_s: float | None = None) -> flo
     try:
         columns = enumerate_columns(instance, deadline=deadline)
     except (OutOfTime, TooLarge):
-        return max(bound, subset_bound(instance, deadline=deadline)[0])
+        from .colgen import solve_by_pricing
+
+        try:
+            _, priced, _, _ = solve_by_pricing(instance, greedy_plan(instance), deadline=deadline)
+        except (OutOfTime, TooLarge):
+            return max(bound, subset_bound(instance, deadline=deadline)[0])
+        return max(bound, priced) if math.isfinite(priced) else bound
     from .master import Master
 
     master = Master(instance, columns)

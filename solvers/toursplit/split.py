@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from coroute.jit import njit
+
 from .data import INF, SplitData
 
 #: Marks the "nothing flown yet" state (vehicles at the depot, the start battery).
