@@ -66,6 +66,9 @@ def test_the_space_holds_every_enumerated_column(k):
         best[key] = min(best.get(key, math.inf), float(cost))
     for s, e, c, cost in zip(columns.start, columns.end, columns.cover, columns.cost, strict=True):
         assert math.isclose(best[(int(s), int(e), int(c))], float(cost), rel_tol=1e-9)
+    # No idle loop (nothing covered but its own RNP, at no cost): a MILP would repeat it at will.
+    ends = np.array([space.bits.mask([int(s)]) for s in priced.start], dtype=np.uint64)
+    assert not ((priced.start == priced.end) & (priced.cover == ends)).any()
 
 
 def test_pricing_rule_matches_the_lp_reduced_costs():
@@ -131,9 +134,24 @@ def test_solve_takes_the_pricing_path_when_enumeration_is_too_large(monkeypatch)
     result = exact.solve(inst, stop=TimeLimit(120))
     assert result.status == Status.OPTIMAL and "price and enumerate" in result.info["method"]
     assert math.isclose(result.objective_s, optimum, rel_tol=1e-6)
+    assert len(result.plan) <= len(inst.target_indices) + len(inst.rnp_indices)  # no idle sorties
 
 
 def test_partly_charged_starts_are_left_to_the_other_paths():
     inst = random_instance(7, n_aoi=3, n_rnp=2, start_energy=0.5)
     with pytest.raises(TooLarge, match="partly charged"):
         SortieSpace(inst)
+
+
+def test_lower_bound_prices_when_enumeration_is_too_large(monkeypatch):
+    import solvers.exact as exact
+
+    inst = paper("U15G5", 11)
+    optimum = exact_solve(inst).objective_s
+
+    def refuse(instance, **kw):
+        raise TooLarge("forced")
+
+    monkeypatch.setattr(exact, "enumerate_columns", refuse)
+    bound = exact.lower_bound(inst, time_limit_s=120)
+    assert math.isclose(bound, optimum, rel_tol=1e-6)  # price and enumerate closes the gap here

@@ -45,9 +45,13 @@ def _flight_prize(mask, tables):
 
 @njit
 def _scan_pair(masks, rnp_sub, fly, walk_compact, walk_drive, tables, walk_prize, const,
-               power, wait_power, fixed, inv_rate, budget, threshold,
+               power, wait_power, fixed, inv_rate, budget, threshold, idle_mask, idle_compact,
                out_flight, out_walk, out_rc, count):
     """Append every (flight, walk) pair of one (start, end) with reduced cost <= threshold.
+
+    A loop that covers nothing but its own RNP (a flight within ``idle_mask``, the walk
+    ``idle_compact``; both ``-1`` for other ends) is skipped: it costs next to nothing and
+    does nothing, and a MILP would repeat it at will.
 
     ``count`` is how many entries the output already holds; the new count is returned and
     may exceed the buffers' length (the caller then knows they overflowed).
@@ -70,6 +74,8 @@ def _scan_pair(masks, rnp_sub, fly, walk_compact, walk_drive, tables, walk_prize
             continue
         flown_rnps = rnp_sub[i]
         for w in range(n_walks):
+            if idle_mask >= 0 and masks[i] & ~idle_mask == 0 and walk_compact[w] == idle_compact:
+                continue
             d = walk_drive[w]
             energy = power * f + wait_power * max(0.0, d - f)
             if energy > budget:
@@ -229,9 +235,13 @@ class SortieSpace:
                 if not len(walks.drive):
                     continue
                 tables, walk_prize = self._tables(prize[a, b])
+                idle_mask, idle = -1, -1
+                if a == b and (walks.masks == 0).any():
+                    idle_mask = self.bits.mask([self.rnps[a]])
+                    idle = int(walks.compact[walks.masks == 0][0])
                 count = _scan_pair(masks, rnp_sub, lengths[b], walks.compact, walks.drive, tables, walk_prize,
                                    float(const[a, b]), power, wait_power, fixed, inv_rate, budget, float(threshold),
-                                   buf_f, buf_w, buf_rc, 0)
+                                   idle_mask, idle, buf_f, buf_w, buf_rc, 0)
                 if count > cap:
                     overflowed, count = True, cap
                 if not count:
