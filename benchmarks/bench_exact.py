@@ -126,8 +126,10 @@ def main(argv=None) -> int:
         row = {
             "instance": instance.name, "status": result.status.value,
             "mission_time_s": result.objective_s, "lower_bound_s": result.lower_bound_s,
-            "gap_bound": gap, "runtime_s": round(wall, 3), "columns": result.info.get("columns"),
-            "method": result.info.get("method"), "time_limit_s": args.time_limit, "machine": machine, "date": date,
+            "gap_bound": gap, "runtime_s": round(wall, 3),
+            "columns": result.info.get("columns", result.info.get("gap_columns")),
+            "lp_bound_s": result.info.get("lp_bound_s"), "method": result.info.get("method"),
+            "time_limit_s": args.time_limit, "machine": machine, "date": date,
             "warm_start": args.warm_start or "", "plan_by": _plan_by(instance, result, initial, args.warm_start),
             "subsets": " ".join(f"{s['aois']}:{s['bound_s'] / 60:.2f}{'' if s['proven'] else '?'}"
                                 for s in result.info.get("subsets", [])),
@@ -156,12 +158,15 @@ def main(argv=None) -> int:
              f"Machine: {machine}; {date}; {SOLVER_VERSION}; command: `nice -n 10 python benchmarks/bench_exact.py "
              f"--size {args.size} --first {args.first} --time-limit {args.time_limit:g}"
              + (f" --warm-start {args.warm_start} --warm-time {args.warm_time:g}" if args.warm_start else "") + "`", "",
-             "| instance | status | mission time (min) | lower bound (min) | gap (%) | runtime (s) | columns |",
-             "|---|---|---:|---:|---:|---:|---:|"]
+             "| instance | status | mission time (min) | lower bound (min) | gap (%) | LP bound (min) | "
+             "runtime (s) | columns | method |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---|"]
     for r in rows:
+        lp = "" if r["lp_bound_s"] is None else f"{r['lp_bound_s'] / 60:.3f}"
+        method = (r["method"] or "").split(" (")[0]
         lines.append(f"| {r['instance']} | {r['status']} | {r['mission_time_s'] / 60:.3f} | "
-                     f"{(r['lower_bound_s'] or 0) / 60:.3f} | {100 * (r['gap_bound'] or 0):.3f} | "
-                     f"{r['runtime_s']:.1f} | {r['columns']} |")
+                     f"{(r['lower_bound_s'] or 0) / 60:.3f} | {100 * (r['gap_bound'] or 0):.3f} | {lp} | "
+                     f"{r['runtime_s']:.1f} | {'—' if r['columns'] is None else r['columns']} | {method} |")
     if any(r["subsets"] for r in rows):
         lines += ["", "Bounds of AOI subsets solved exactly (AOIs kept: bound in min; `?` = stopped by the time "
                   "limit, its dual bound):", ""]

@@ -25,6 +25,10 @@ from solvers.exact.master import Master
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _gap(optimum: float, bound: float) -> str:
+    return f"{max(0.0, 100 * (optimum - bound) / optimum):.2f} %"
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", default="U15G5")
@@ -40,10 +44,9 @@ def main(argv=None) -> int:
         instance = load_instance(args.size, k)
         columns = enumerate_columns(instance)
         optimum = entry["mission_time_s"]
-        gap = lambda z: f"{max(0.0, 100 * (optimum - z) / optimum):.2f} %"  # noqa: E731
         names.append(str(k))
-        plain.append(gap(Master(instance, columns, separate_rounds=0).relaxation()[0]))
-        cut.append(gap(Master(instance, columns).relaxation()[0]))
+        plain.append(_gap(optimum, Master(instance, columns, separate_rounds=0).relaxation()[0]))
+        cut.append(_gap(optimum, Master(instance, columns).relaxation()[0]))
         print(f"{name}: LP gap {plain[-1]}, with cover-connectivity cuts {cut[-1]}", flush=True)
     print()
     print("| instance | " + " | ".join(names) + " |")
