@@ -252,7 +252,8 @@ def column_generation(instance: Instance, space: SortieSpace, incumbent: Plan, *
 
 
 def solve_by_pricing(instance: Instance, incumbent: Plan, *, deadline: float | None, seed: int = 0,
-                     max_columns: int = 1_000_000, heuristic_share: float = 0.15, log: bool = False):
+                     max_columns: int = 1_000_000, quick_columns: int = 200_000, heuristic_share: float = 0.15,
+                     log: bool = False):
     """Price and enumerate (see the module): ``(plan or None, bound, proven, info)``.
 
     Between the two steps, the MILP over the columns column generation produced (a few
@@ -299,29 +300,35 @@ def solve_by_pricing(instance: Instance, incumbent: Plan, *, deadline: float | N
         return best_plan, z, False, info
     # Enumerate by reduced cost. `solved` is the largest delta whose listed columns' MILP was
     # solved to optimality (every plan then costs at least min(upper, z + solved)), and
-    # `too_many` the least delta whose listing overflowed.
-    solved, too_many, partial = 0.0, math.inf, -math.inf
+    # `too_many` the least delta whose listing overflowed. A first, quick listing (a small
+    # cap, one MILP) usually finds a better plan, which narrows the gap the full one lists.
+    solved, partial = 0.0, -math.inf
     info["gap_rounds"] = []
-    while left() != 0.0:
-        target = upper - z
-        if solved >= target * (1 - 1e-12):
-            return best_plan, upper, True, info
-        delta = target if target < too_many else (solved + too_many) / 2
-        if delta - solved <= 0.02 * target:
-            break  # the bisection between what fitted and what did not has converged
-        priced, overflowed = space.scan(relaxation.prize, relaxation.const, delta, cap=max_columns)
-        if overflowed:
-            too_many = delta
-            continue
-        columns: Columns = space.columns_of(priced)
-        master = Master(instance, columns, seed=seed, log=log, cover_cuts=relaxation.cuts)
-        plan, mip_bound, proven = master.solve(time_limit_s=left(), incumbent=best_plan or incumbent)
-        take(plan)
-        info["gap_rounds"].append({"delta_s": delta, "columns": len(columns), "proven": bool(proven)})
-        info.update(gap_delta_s=delta, gap_columns=len(columns))
-        if not proven:  # the time ran out: its dual bound, for plans within delta
-            if math.isfinite(mip_bound):
-                partial = min(mip_bound, z + delta)
-            break
-        solved = delta
+    for cap, rounds in ((min(quick_columns, max_columns), 1), (max_columns, math.inf)):
+        too_many, done = math.inf, 0
+        while left() != 0.0 and done < rounds:
+            target = upper - z
+            if solved >= target * (1 - 1e-12):
+                return best_plan, upper, True, info
+            delta = target if target < too_many else (solved + too_many) / 2
+            if delta - solved <= 0.02 * target:
+                break  # the bisection between what fitted and what did not has converged
+            priced, overflowed = space.scan(relaxation.prize, relaxation.const, delta, cap=cap)
+            if overflowed:
+                too_many = delta
+                continue
+            columns: Columns = space.columns_of(priced)
+            master = Master(instance, columns, seed=seed, log=log, cover_cuts=relaxation.cuts)
+            plan, mip_bound, proven = master.solve(time_limit_s=left(), incumbent=best_plan or incumbent)
+            take(plan)
+            done += 1
+            info["gap_rounds"].append({"delta_s": delta, "columns": len(columns), "proven": bool(proven)})
+            info.update(gap_delta_s=delta, gap_columns=len(columns))
+            if not proven:  # the time ran out: its dual bound, for plans within delta
+                if math.isfinite(mip_bound):
+                    partial = min(mip_bound, z + delta)
+                return best_plan, max(z, partial, min(upper, z + solved)), False, info
+            solved = delta
+    if solved >= (upper - z) * (1 - 1e-12):
+        return best_plan, upper, True, info
     return best_plan, max(z, partial, min(upper, z + solved)), False, info

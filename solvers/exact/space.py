@@ -131,7 +131,7 @@ class SortieSpace:
         Flight labels allowed per start RNP (:class:`~.columns.TooLarge` beyond).
     """
 
-    def __init__(self, instance: Instance, *, deadline: float | None = None, max_labels: int = 4_000_000):
+    def __init__(self, instance: Instance, *, deadline: float | None = None, max_labels: int = 8_000_000):
         uav = instance.uav
         if instance.initial_usable_j < uav.usable_j or instance.initial_deficit_j > 0:
             raise TooLarge("a partly charged start (column generation covers full starts only)")
