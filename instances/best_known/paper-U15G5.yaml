@@ -5,18 +5,18 @@ about: 'Best-known plans of coroute.generate.paper(size, seed); instance name ->
   is never replaced by a worse one.'
 instances:
   U15G5-0000:
-    mission_time_s: 14259.473819656801
-    mission_time_min: 237.65789699428004
+    mission_time_s: 14259.473819656803
+    mission_time_min: 237.65789699428007
     lower_bound_s: 14259.473819656803
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 0.599
+    runtime_s: 0.738
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R27
       visits:
@@ -25,9 +25,11 @@ instances:
       ugv_route: []
     - start: R22
       visits:
-      - A7
-      - A6
-      - A1
+      - A9
+      - A8
+      - A5
+      - A12
+      - A4
       end: R6
       ugv_route: []
     - start: R6
@@ -42,11 +44,9 @@ instances:
       ugv_route: []
     - start: R6
       visits:
-      - A4
-      - A12
-      - A5
-      - A8
-      - A9
+      - A1
+      - A6
+      - A7
       end: R22
       ugv_route: []
     - start: R22
@@ -64,16 +64,16 @@ instances:
   U15G5-0001:
     mission_time_s: 13837.563306796326
     mission_time_min: 230.62605511327212
-    lower_bound_s: 13837.563306796324
+    lower_bound_s: 13837.563306796326
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 1.042
+    runtime_s: 0.185
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R6
       visits:
@@ -136,12 +136,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 0.478
+    runtime_s: 0.419
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R27
       visits:
@@ -196,12 +196,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 7.826
+    runtime_s: 2.043
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R6
       visits:
@@ -254,19 +254,18 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 1.915
+    runtime_s: 0.577
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R19
       visits:
-      - A8
-      - A1
-      - R6
-      - A5
+      - A10
+      - A6
+      - A2
       end: R17
       ugv_route: []
     - start: R17
@@ -282,9 +281,10 @@ instances:
       ugv_route: []
     - start: R17
       visits:
-      - A2
-      - A6
-      - A10
+      - A5
+      - R6
+      - A1
+      - A8
       end: R19
       ugv_route: []
     - start: R19
@@ -314,12 +314,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 0.232
+    runtime_s: 0.215
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R27
       visits:
@@ -373,12 +373,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 0.602
+    runtime_s: 0.263
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R11
       visits:
@@ -433,12 +433,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 3.391
+    runtime_s: 0.811
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R6
       visits:
@@ -489,12 +489,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 1.592
+    runtime_s: 0.496
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R6
       visits:
@@ -541,16 +541,16 @@ instances:
   U15G5-0009:
     mission_time_s: 11421.233883047134
     mission_time_min: 190.35389805078557
-    lower_bound_s: 11421.233883047133
+    lower_bound_s: 11421.233883047134
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 3.078
+    runtime_s: 0.874
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R11
       visits:
@@ -597,12 +597,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 1.764
+    runtime_s: 0.6
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R6
       visits:
@@ -664,12 +664,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 13.714
+    runtime_s: 1.647
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R17
       visits:
@@ -713,12 +713,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 7.33
+    runtime_s: 2.985
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R27
       visits:
@@ -761,12 +761,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 0.784
+    runtime_s: 0.228
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R17
       visits:
@@ -821,29 +821,24 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 0.86
+    runtime_s: 2.054
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R3
       visits:
-      - A14
-      - A13
-      end: R6
+      - A0
+      - A10
+      end: R22
       ugv_route: []
-    - start: R6
+    - start: R22
       visits:
-      - A9
-      - A1
-      - A8
+      - A6
       end: R27
-      ugv_route:
-      - R6
-      - R22
-      - R27
+      ugv_route: []
     - start: R27
       visits:
       - A12
@@ -855,13 +850,18 @@ instances:
       - R27
     - start: R27
       visits:
-      - A6
-      end: R22
-      ugv_route: []
-    - start: R22
+      - A8
+      - A1
+      - A9
+      end: R6
+      ugv_route:
+      - R27
+      - R22
+      - R6
+    - start: R6
       visits:
-      - A10
-      - A0
+      - A13
+      - A14
       end: R3
       ugv_route: []
     - start: R3
@@ -884,12 +884,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 1.976
+    runtime_s: 1.019
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R17
       visits:
@@ -936,12 +936,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 4.843
+    runtime_s: 0.625
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R6
       visits:
@@ -998,12 +998,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 1.88
+    runtime_s: 0.489
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R23
       visits:
@@ -1051,12 +1051,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 0.889
+    runtime_s: 1.501
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R6
       visits:
@@ -1107,12 +1107,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
+    version: exact-2 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 16.463
+    runtime_s: 3.282
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T16:16:37Z'
+    date: '2026-12-13T17:02:02Z'
     plan:
     - start: R11
       visits:

@@ -7,15 +7,16 @@ instances:
   U30G10-0000:
     mission_time_s: 13663.6040872648
     mission_time_min: 227.72673478774666
-    lower_bound_s: 13344.79241112708
-    status: timeout
+    lower_bound_s: 13663.6040872648
+    status: optimal
     solver: toursplit
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
-    runtime_s: 635.124
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 43.523
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T15:32:25Z'
+    date: '2026-12-13T18:34:09Z'
     plan:
     - start: R5
       visits:
@@ -57,9 +58,9 @@ instances:
       - R27
     - start: R27
       visits:
-      - A2
-      - A22
       - A28
+      - A22
+      - A2
       end: R27
       ugv_route:
       - R27
@@ -129,15 +130,16 @@ instances:
   U30G10-0001:
     mission_time_s: 12391.18983529002
     mission_time_min: 206.51983058816703
-    lower_bound_s: 10959.191448912672
-    status: timeout
-    solver: toursplit
+    lower_bound_s: 12391.18983529002
+    status: optimal
+    solver: exact
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
-    runtime_s: 608.163
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 88.932
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T15:32:25Z'
+    date: '2026-12-13T18:34:09Z'
     plan:
     - start: R22
       visits:
@@ -149,9 +151,6 @@ instances:
       end: R27
       ugv_route:
       - R22
-      - N23
-      - N24
-      - N25
       - R26
       - R27
     - start: R27
@@ -164,14 +163,6 @@ instances:
       ugv_route:
       - R27
       - R26
-      - N25
-      - N24
-      - N23
-      - R22
-      - N21
-      - N20
-      - N19
-      - N18
       - R0
     - start: R0
       visits:
@@ -181,11 +172,7 @@ instances:
       end: R6
       ugv_route:
       - R0
-      - N1
-      - N2
-      - R3
-      - N4
-      - N5
+      - R9
       - R6
     - start: R6
       visits:
@@ -197,8 +184,7 @@ instances:
       end: R3
       ugv_route:
       - R6
-      - N5
-      - N4
+      - R0
       - R3
     - start: R3
       visits:
@@ -213,18 +199,8 @@ instances:
       end: R16
       ugv_route:
       - R3
-      - N2
-      - N1
       - R0
-      - N7
-      - N8
       - R9
-      - N10
-      - R11
-      - N12
-      - N13
-      - N14
-      - N15
       - R16
     - start: R16
       visits:
@@ -236,19 +212,21 @@ instances:
       end: R17
       ugv_route:
       - R16
+      - R11
       - R17
   U30G10-0002:
     mission_time_s: 15821.635448058081
     mission_time_min: 263.69392413430137
-    lower_bound_s: 15218.038169242023
-    status: timeout
+    lower_bound_s: 15821.635448058081
+    status: optimal
     solver: toursplit
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
-    runtime_s: 624.222
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 77.264
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T15:32:25Z'
+    date: '2026-12-13T18:34:09Z'
     plan:
     - start: R21
       visits:
@@ -359,23 +337,24 @@ instances:
       - R6
     - start: R6
       visits:
-      - A4
       - A19
+      - A4
       end: R6
       ugv_route:
       - R6
   U30G10-0003:
     mission_time_s: 17191.116509708907
     mission_time_min: 286.51860849514844
-    lower_bound_s: 16969.747844104928
-    status: timeout
+    lower_bound_s: 17191.116509708907
+    status: optimal
     solver: toursplit
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
-    runtime_s: 283.329
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 145.646
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T15:32:25Z'
+    date: '2026-12-13T18:34:09Z'
     plan:
     - start: R6
       visits:
@@ -489,15 +468,16 @@ instances:
   U30G10-0004:
     mission_time_s: 19492.186038081207
     mission_time_min: 324.8697673013534
-    lower_bound_s: 19491.98406518388
-    status: timeout
+    lower_bound_s: 19492.186038081207
+    status: optimal
     solver: toursplit
     bound_by: exact
-    version: exact-1 (coroute 0.1.0)
-    runtime_s: 340.23
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 51.829
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-13T15:32:25Z'
+    date: '2026-12-13T18:34:09Z'
     plan:
     - start: R22
       visits:
@@ -599,9 +579,9 @@ instances:
       - R17
     - start: R17
       visits:
-      - A28
-      - A2
       - A13
+      - A2
+      - A28
       end: R17
       ugv_route:
       - R17
@@ -609,6 +589,572 @@ instances:
       visits:
       - A23
       - A6
+      end: R17
+      ugv_route:
+      - R17
+  U30G10-0005:
+    mission_time_s: 13940.823919657643
+    mission_time_min: 232.34706532762738
+    lower_bound_s: 13940.823919657643
+    status: optimal
+    solver: exact
+    bound_by: exact
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 142.883
+    time_limit_s: 600.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-13T18:23:11Z'
+    plan:
+    - start: R19
+      visits:
+      - A20
+      - A10
+      - A6
+      - A26
+      end: R25
+      ugv_route:
+      - R19
+      - R27
+      - R25
+    - start: R25
+      visits:
+      - A11
+      - A22
+      - A0
+      - A23
+      - A29
+      end: R6
+      ugv_route:
+      - R25
+      - R18
+      - R0
+      - R6
+    - start: R6
+      visits:
+      - A12
+      - A2
+      - A21
+      - A18
+      end: R6
+      ugv_route: []
+    - start: R6
+      visits:
+      - A3
+      - A14
+      - A24
+      - A15
+      - A9
+      - A4
+      end: R0
+      ugv_route: []
+    - start: R0
+      visits:
+      - A25
+      - A27
+      - A19
+      - A13
+      - A17
+      - A8
+      - A7
+      - A16
+      end: R17
+      ugv_route:
+      - R0
+      - R11
+      - R13
+      - R16
+      - R17
+    - start: R17
+      visits:
+      - A5
+      - A1
+      end: R17
+      ugv_route:
+      - R17
+      - R16
+      - R13
+      - R17
+    - start: R17
+      visits:
+      - A28
+      end: R16
+      ugv_route: []
+  U30G10-0006:
+    mission_time_s: 13160.894672603836
+    mission_time_min: 219.34824454339727
+    lower_bound_s: 13160.894672603836
+    status: optimal
+    solver: toursplit
+    bound_by: exact
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 212.797
+    time_limit_s: 600.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-13T18:23:11Z'
+    plan:
+    - start: R8
+      visits:
+      - A21
+      - A9
+      - A16
+      - A4
+      - A2
+      end: R27
+      ugv_route:
+      - R8
+      - N7
+      - N0
+      - R18
+      - N19
+      - N20
+      - N21
+      - R22
+      - R23
+      - N24
+      - R25
+      - N26
+      - R27
+    - start: R27
+      visits:
+      - A1
+      - A19
+      - A28
+      - A18
+      - A29
+      - A14
+      end: R22
+      ugv_route:
+      - R27
+      - N26
+      - R25
+      - N24
+      - R23
+      - R22
+    - start: R22
+      visits:
+      - A17
+      - A13
+      - A10
+      - A20
+      - A6
+      - A8
+      end: R6
+      ugv_route:
+      - R22
+      - N21
+      - N20
+      - N19
+      - R18
+      - N0
+      - N1
+      - N2
+      - N3
+      - N4
+      - N5
+      - R6
+    - start: R6
+      visits:
+      - A3
+      - A26
+      - A5
+      - A27
+      - A11
+      - A25
+      end: R18
+      ugv_route:
+      - R6
+      - N5
+      - N4
+      - N3
+      - N2
+      - N1
+      - N0
+      - R18
+    - start: R18
+      visits:
+      - A0
+      - A12
+      - A15
+      - A24
+      - A22
+      - A23
+      end: R17
+      ugv_route:
+      - R18
+      - N0
+      - N7
+      - R8
+      - R9
+      - N10
+      - R11
+      - N12
+      - N13
+      - N14
+      - N15
+      - N16
+      - R17
+    - start: R17
+      visits:
+      - A7
+      end: R17
+      ugv_route:
+      - R17
+  U30G10-0007:
+    mission_time_s: 14592.343740949353
+    mission_time_min: 243.20572901582256
+    lower_bound_s: 14592.343740949353
+    status: optimal
+    solver: toursplit
+    bound_by: exact
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 55.405
+    time_limit_s: 600.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-13T18:23:11Z'
+    plan:
+    - start: R27
+      visits:
+      - A16
+      - A9
+      end: R27
+      ugv_route:
+      - R27
+    - start: R27
+      visits:
+      - A29
+      - A11
+      - A4
+      - A5
+      - A21
+      - A7
+      - A23
+      end: R22
+      ugv_route:
+      - R27
+      - N26
+      - N25
+      - N24
+      - N23
+      - R22
+    - start: R22
+      visits:
+      - A13
+      - A10
+      - A3
+      end: R6
+      ugv_route:
+      - R22
+      - R21
+      - R20
+      - R19
+      - N18
+      - N0
+      - N1
+      - N2
+      - N3
+      - N4
+      - N5
+      - R6
+    - start: R6
+      visits:
+      - A27
+      - A17
+      - A20
+      end: R6
+      ugv_route:
+      - R6
+    - start: R6
+      visits:
+      - A19
+      - A8
+      - A2
+      - A14
+      - A15
+      - A24
+      - A6
+      end: R13
+      ugv_route:
+      - R6
+      - N5
+      - N4
+      - N3
+      - N2
+      - N1
+      - N0
+      - N7
+      - N8
+      - N9
+      - N10
+      - N11
+      - N12
+      - R13
+    - start: R13
+      visits:
+      - A22
+      - A0
+      - A12
+      - A28
+      - A26
+      - A1
+      end: R17
+      ugv_route:
+      - R13
+      - R14
+      - R15
+      - N16
+      - R17
+    - start: R17
+      visits:
+      - A18
+      - A25
+      end: R17
+      ugv_route:
+      - R17
+  U30G10-0008:
+    mission_time_s: 14339.282686992097
+    mission_time_min: 238.98804478320162
+    lower_bound_s: 14339.282686992097
+    status: optimal
+    solver: toursplit
+    bound_by: exact
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 92.507
+    time_limit_s: 600.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-13T18:23:11Z'
+    plan:
+    - start: R7
+      visits:
+      - A15
+      - A22
+      - A1
+      - A27
+      - A23
+      - A28
+      end: R27
+      ugv_route:
+      - R7
+      - N0
+      - R18
+      - N19
+      - N20
+      - N21
+      - N22
+      - R23
+      - R24
+      - N25
+      - N26
+      - R27
+    - start: R27
+      visits:
+      - A16
+      - A20
+      - A0
+      - A21
+      - A9
+      end: R23
+      ugv_route:
+      - R27
+      - N26
+      - N25
+      - R24
+      - R23
+    - start: R23
+      visits:
+      - A19
+      - A5
+      - A7
+      - A13
+      - A11
+      end: R6
+      ugv_route:
+      - R23
+      - N22
+      - N21
+      - N20
+      - N19
+      - R18
+      - N0
+      - N1
+      - N2
+      - N3
+      - R4
+      - N5
+      - R6
+    - start: R6
+      visits:
+      - A10
+      - A6
+      end: R6
+      ugv_route:
+      - R6
+    - start: R6
+      visits:
+      - A3
+      end: R4
+      ugv_route:
+      - R6
+      - N5
+      - R4
+    - start: R4
+      visits:
+      - A25
+      - A8
+      - A18
+      - A17
+      - A2
+      - A24
+      - A29
+      end: R14
+      ugv_route:
+      - R4
+      - N3
+      - N2
+      - N1
+      - N0
+      - R7
+      - R8
+      - N9
+      - N10
+      - N11
+      - N12
+      - N13
+      - R14
+    - start: R14
+      visits:
+      - A12
+      - A26
+      - A14
+      - A4
+      end: R17
+      ugv_route:
+      - R14
+      - N15
+      - N16
+      - R17
+  U30G10-0009:
+    mission_time_s: 17630.88087625421
+    mission_time_min: 293.8480146042368
+    lower_bound_s: 17630.88087625421
+    status: optimal
+    solver: toursplit
+    bound_by: exact
+    version: exact-2 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 56.972
+    time_limit_s: 600.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-13T18:23:11Z'
+    plan:
+    - start: R22
+      visits:
+      - A10
+      - A28
+      - A1
+      - A7
+      - A27
+      end: R27
+      ugv_route:
+      - R22
+      - N23
+      - N24
+      - N25
+      - N26
+      - R27
+    - start: R27
+      visits:
+      - A9
+      - A14
+      end: R27
+      ugv_route:
+      - R27
+    - start: R27
+      visits:
+      - A26
+      - A4
+      end: R27
+      ugv_route:
+      - R27
+    - start: R27
+      visits:
+      - A12
+      - A21
+      - A23
+      - A20
+      - A2
+      end: R6
+      ugv_route:
+      - R27
+      - N26
+      - N25
+      - N24
+      - N23
+      - R22
+      - N21
+      - N20
+      - R19
+      - R18
+      - N0
+      - N1
+      - R2
+      - N3
+      - N4
+      - N5
+      - R6
+    - start: R6
+      visits:
+      - A11
+      end: R6
+      ugv_route:
+      - R6
+    - start: R6
+      visits:
+      - A16
+      - A25
+      - A15
+      - A17
+      - A5
+      - A6
+      - A3
+      - A8
+      end: R7
+      ugv_route:
+      - R6
+      - N5
+      - N4
+      - N3
+      - R2
+      - N1
+      - N0
+      - R7
+    - start: R7
+      visits:
+      - A19
+      - A29
+      - A24
+      - A22
+      end: R17
+      ugv_route:
+      - R7
+      - N8
+      - R9
+      - N10
+      - N11
+      - N12
+      - N13
+      - N14
+      - R15
+      - N16
+      - R17
+    - start: R17
+      visits:
+      - A13
+      - A0
+      - A18
       end: R17
       ugv_route:
       - R17
