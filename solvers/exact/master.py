@@ -17,6 +17,8 @@ sorties one trail (Euler). Cuts for single RNPs are in the model from the start;
 others are added up front when there are few RNPs, otherwise lazily, for each component
 of a solution the root does not reach, and the model solved again. Every model solved is
 a relaxation of the complete one, so its dual bound is a valid lower bound at any time.
+The LP is strengthened by the cover-connectivity cuts of :mod:`.cuts`, separated in rounds
+at its optimum; they stay in the MILP.
 
 When the first sortie has a smaller budget than the others (a partly charged start), a
 virtual root ``sigma`` replaces the depot: exactly one *first* column (enumerated with
