@@ -104,29 +104,45 @@ def solve(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None =
     try:
         columns = enumerate_columns(instance, deadline=deadline)
     except (OutOfTime, TooLarge) as why:
-        return _solve_large(instance, incumbent, deadline, seed, log, info, trace, started, result, why)
-    info["columns"] = len(columns)
-    info["enumeration_s"] = time.perf_counter() - started
-    from .master import Master
+        plan, bound, stopped, more = _price_or_subset(instance, incumbent, deadline, why, seed=seed, log=log)
+        info.update(more)
+    else:
+        info["columns"] = len(columns)
+        info["enumeration_s"] = time.perf_counter() - started
+        from .master import Master
 
-    master = Master(instance, columns, seed=seed, log=log)
-    left = None if deadline is None else max(0.0, deadline - time.perf_counter())
-    plan, bound, proven = master.solve(time_limit_s=left, incumbent=incumbent)
-    info["method"] = "milp"
-    info["cuts"] = len(master.cuts)
-    info["lp_bound_s"] = master.lp_bound
-    info["columns_after_fixing"] = getattr(master, "kept", None)
-    if plan is None and incumbent is None and proven:
-        return result(None, None, False)  # the MILP proved that no plan exists
+        master = Master(instance, columns, seed=seed, log=log)
+        left = None if deadline is None else max(0.0, deadline - time.perf_counter())
+        plan, bound, proven = master.solve(time_limit_s=left, incumbent=incumbent)
+        stopped = not proven
+        info["method"] = "milp"
+        info["cuts"] = len(master.cuts)
+        info["lp_bound_s"] = master.lp_bound
+        info["columns_after_fixing"] = getattr(master, "kept", None)
+        if plan is None and incumbent is None and proven:
+            return result(None, None, False)  # the MILP proved that no plan exists
     best = _better(instance, plan, incumbent)
     if best is not None and best is plan and incumbent is not None:
         trace.append(TracePoint(time.perf_counter() - started, 1, evaluate(instance, plan).mission_time_s))
-    bound = max(bound, flight_bound(instance)) if math.isfinite(bound) else flight_bound(instance)
-    return result(best, bound, not proven)
+    return result(best, _with_flight_bound(instance, bound), stopped)
 
 
-def _solve_large(instance, incumbent, deadline, seed, log, info, trace, started, result, why):
-    """Too many columns to list: price and enumerate (:mod:`.colgen`), else the subset bound."""
+def _with_flight_bound(instance: Instance, bound: float) -> float:
+    """The better of ``bound`` (``-inf`` or ``nan`` when none was reached) and the flight bound."""
+    return max(bound, flight_bound(instance)) if math.isfinite(bound) else flight_bound(instance)
+
+
+def _price_or_subset(instance: Instance, incumbent: Plan | None, deadline: float | None, why: Exception, *,
+                     seed: int = 0, log: bool = False):
+    """Too many columns to list (``why``): price and enumerate (:mod:`.colgen`), else the subset bound.
+
+    Returns
+    -------
+    (plan, bound, stopped, info)
+        The plan found that beats ``incumbent`` (None when none does, always None for the
+        subset bound), a valid bound (seconds), whether the search stopped short of a
+        proof, and ``info`` entries (``method`` first).
+    """
     from .colgen import solve_by_pricing
 
     try:
@@ -134,18 +150,10 @@ def _solve_large(instance, incumbent, deadline, seed, log, info, trace, started,
             raise TooLarge("no incumbent to seed column generation")
         plan, bound, proven, more = solve_by_pricing(instance, incumbent, deadline=deadline, seed=seed, log=log)
     except (OutOfTime, TooLarge) as why_not:
-        # Not even the factored space fits: the incumbent, and the bound of AOI subsets solved exactly.
+        # Not even the factored space fits: the bound of AOI subsets solved exactly.
         bound, steps = subset_bound(instance, deadline=deadline, seed=seed)
-        info["method"] = f"subset bound ({why}; {why_not})"
-        info["subsets"] = steps
-        return result(incumbent, max(bound, flight_bound(instance)), deadline is not None)
-    info["method"] = f"price and enumerate ({why})"
-    info.update(more)
-    best = _better(instance, plan, incumbent)
-    if best is not None and best is plan:
-        trace.append(TracePoint(time.perf_counter() - started, 1, evaluate(instance, plan).mission_time_s))
-    bound = max(bound, flight_bound(instance)) if math.isfinite(bound) else flight_bound(instance)
-    return result(best, bound, not proven)
+        return None, bound, deadline is not None, {"method": f"subset bound ({why}; {why_not})", "subsets": steps}
+    return plan, bound, not proven, {"method": f"price and enumerate ({why})", **more}
 
 
 def lower_bound(instance: Instance, *, time_limit_s: float | None = None) -> float:
@@ -166,23 +174,16 @@ def lower_bound(instance: Instance, *, time_limit_s: float | None = None) -> flo
     """
     _check(instance)
     started = time.perf_counter()
-    bound = flight_bound(instance)
     if not set(instance.target_indices) - {instance.depot_index}:
         return 0.0
     deadline = None if time_limit_s is None else started + time_limit_s
     try:
         columns = enumerate_columns(instance, deadline=deadline)
-    except (OutOfTime, TooLarge):
-        from .colgen import solve_by_pricing
-
-        try:
-            _, priced, _, _ = solve_by_pricing(instance, greedy_plan(instance), deadline=deadline)
-        except (OutOfTime, TooLarge):
-            return max(bound, subset_bound(instance, deadline=deadline)[0])
-        return max(bound, priced) if math.isfinite(priced) else bound
+    except (OutOfTime, TooLarge) as why:
+        return _with_flight_bound(instance, _price_or_subset(instance, greedy_plan(instance), deadline, why)[1])
     from .master import Master
 
     master = Master(instance, columns)
     left = None if deadline is None else max(0.0, deadline - time.perf_counter())
     _, milp_bound, _ = master.solve(time_limit_s=left, incumbent=greedy_plan(instance))
-    return max(bound, milp_bound) if math.isfinite(milp_bound) else bound
+    return _with_flight_bound(instance, milp_bound)
