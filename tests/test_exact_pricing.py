@@ -76,29 +76,30 @@ def test_pricing_rule_matches_the_lp_reduced_costs():
     inst = paper("U15G5", 11)
     space = SortieSpace(inst)
     rmp = colgen.RestrictedMaster(inst, space)
-    rmp.add_columns(*colgen.plan_columns(inst, greedy_plan(inst)))
+    rmp.add_columns(colgen.plan_columns(inst, greedy_plan(inst)))
     for _ in range(30):
         _, x, duals = rmp.solve()
         prize, const = rmp.prices(duals)
         priced, _ = space.scan(prize, const, -1e-6, per_pair=3)
         if len(priced):
-            rmp.add_columns(priced.start, priced.end, priced.cover, priced.flown, priced.driven, priced.cost)
+            rmp.add_columns(priced)
         else:
             rmp.add_cuts(rmp.separate(x))
     assert rmp.cuts
     _, _, duals = rmp.solve()
     highs = np.asarray(rmp.h.getSolution().col_dual)[rmp.g:]
-    np.testing.assert_allclose(rmp.reduced_costs(duals), highs, atol=1e-6 * float(rmp.cols["cost"].max()))
+    np.testing.assert_allclose(rmp.reduced_costs(duals), highs, atol=1e-6 * float(rmp.cols.cost.max()))
 
 
 def test_cuts_hold_for_every_optimal_plan():
     """The cover-connectivity rows are satisfied by the brute force's optimal plans."""
     for inst in INSTANCES:
         _, plan = brute_force(inst)
-        start, end, cover, *_ = colgen.plan_columns(inst, plan)
+        columns = colgen.plan_columns(inst, plan)
+        cover = columns.cover
         rnps = list(inst.rnp_indices)
-        sp = np.array([rnps.index(int(v)) for v in start])
-        ep = np.array([rnps.index(int(v)) for v in end])
+        sp = np.array([rnps.index(int(v)) for v in columns.start])
+        ep = np.array([rnps.index(int(v)) for v in columns.end])
         root = rnps.index(inst.depot_index)
         n_bits = len(enumerate_columns(inst).bits.node_of)
         every = [(bit, mask) for bit in range(n_bits) for mask in range(1, 1 << len(rnps)) if not mask >> root & 1]
@@ -121,17 +122,25 @@ def test_a_capped_enumeration_still_gives_a_valid_bound():
         assert plan is not None and math.isclose(evaluate(inst, plan).mission_time_s, optimum, rel_tol=1e-6)
 
 
-def test_solve_takes_the_pricing_path_when_enumeration_is_too_large(monkeypatch):
+@pytest.fixture
+def refuse_enumeration(monkeypatch):
+    """A call that makes ``solvers.exact`` refuse its full column enumeration, as on a large mission."""
     import solvers.exact as exact
-
-    inst = paper("U15G5", 3)
-    optimum = exact_solve(inst).objective_s
 
     def refuse(instance, **kw):
         raise TooLarge("forced")
 
-    monkeypatch.setattr(exact, "enumerate_columns", refuse)
-    result = exact.solve(inst, stop=TimeLimit(120))
+    def apply():
+        monkeypatch.setattr(exact, "enumerate_columns", refuse)
+        return exact
+
+    return apply
+
+
+def test_solve_takes_the_pricing_path_when_enumeration_is_too_large(refuse_enumeration):
+    inst = paper("U15G5", 3)
+    optimum = exact_solve(inst).objective_s  # by enumeration, before it is refused
+    result = refuse_enumeration().solve(inst, stop=TimeLimit(120))
     assert result.status == Status.OPTIMAL and "price and enumerate" in result.info["method"]
     assert math.isclose(result.objective_s, optimum, rel_tol=1e-6)
     assert len(result.plan) <= len(inst.target_indices) + len(inst.rnp_indices)  # no idle sorties
@@ -143,15 +152,8 @@ def test_partly_charged_starts_are_left_to_the_other_paths():
         SortieSpace(inst)
 
 
-def test_lower_bound_prices_when_enumeration_is_too_large(monkeypatch):
-    import solvers.exact as exact
-
+def test_lower_bound_prices_when_enumeration_is_too_large(refuse_enumeration):
     inst = paper("U15G5", 11)
-    optimum = exact_solve(inst).objective_s
-
-    def refuse(instance, **kw):
-        raise TooLarge("forced")
-
-    monkeypatch.setattr(exact, "enumerate_columns", refuse)
-    bound = exact.lower_bound(inst, time_limit_s=120)
+    optimum = exact_solve(inst).objective_s  # by enumeration, before it is refused
+    bound = refuse_enumeration().lower_bound(inst, time_limit_s=120)
     assert math.isclose(bound, optimum, rel_tol=1e-6)  # price and enumerate closes the gap here

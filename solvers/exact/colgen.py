@@ -32,7 +32,7 @@ from coroute.model import Instance
 from coroute.plan import Plan
 
 from . import cuts as cover_cuts
-from .columns import Columns
+from .columns import Columns, TargetBits
 from .master import Master, _stdout_silenced
 from .space import Priced, SortieSpace
 
@@ -71,25 +71,23 @@ class RestrictedMaster:
         self.h.addCols(g, np.zeros(g), np.zeros(g), np.full(g, inf), 2 * g, np.arange(0, 2 * g, 2, dtype=np.int32),
                        idx, np.ones(2 * g))
         self.cuts: list[tuple[int, int]] = []
-        self.cols = {k: np.zeros(0, dtype=t) for k, t in
-                     (("start", np.int64), ("end", np.int64), ("cover", np.uint64), ("flown", np.uint64),
-                      ("driven", np.uint64), ("cost", float))}
+        self.cols = Priced.concat([])
 
     def __len__(self) -> int:
-        return len(self.cols["cost"])
+        return len(self.cols)
 
     def _positions(self, start, end):
         return (np.array([self.pos[int(s)] for s in start], dtype=np.int64),
                 np.array([self.pos[int(e)] for e in end], dtype=np.int64))
 
-    def add_columns(self, start, end, cover, flown, driven, cost) -> None:
-        """Add sortie columns (parallel arrays; node indices for the ends)."""
-        n = len(cost)
+    def add_columns(self, new: Priced) -> None:
+        """Add sortie columns."""
+        n = len(new)
         if not n:
             return
-        sp, ep = self._positions(start, end)
+        sp, ep = self._positions(new.start, new.end)
         nb, g = self.n_bits, self.g
-        cov = ((np.asarray(cover, dtype=np.uint64)[:, None] >> np.arange(nb, dtype=np.uint64)[None, :])
+        cov = ((new.cover[:, None] >> np.arange(nb, dtype=np.uint64)[None, :])
                & np.uint64(1)).astype(bool)
         r_cover, c_cover = np.nonzero(cov.T)
         rows = [r_cover]
@@ -100,7 +98,7 @@ class RestrictedMaster:
         cols += [moving, moving]
         vals += [np.ones(len(moving)), -np.ones(len(moving))]
         if self.cuts:
-            coef = cover_cuts.coefficients(sp, ep, np.asarray(cover, dtype=np.uint64), self.cuts)
+            coef = cover_cuts.coefficients(sp, ep, new.cover, self.cuts)
             r_cut, c_cut = np.nonzero(coef)
             rows.append(nb + g + 1 + r_cut)
             cols.append(c_cut)
@@ -108,19 +106,17 @@ class RestrictedMaster:
         n_rows = nb + g + 1 + len(self.cuts)
         a = csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_rows, n))
         a.sort_indices()
-        self.h.addCols(n, np.asarray(cost, dtype=float), np.zeros(n), np.full(n, np.inf), a.nnz,
+        self.h.addCols(n, new.cost, np.zeros(n), np.full(n, np.inf), a.nnz,
                        a.indptr[:-1].astype(np.int32), a.indices.astype(np.int32), a.data)
-        for k, v in (("start", start), ("end", end), ("cover", cover), ("flown", flown), ("driven", driven),
-                     ("cost", cost)):
-            self.cols[k] = np.concatenate([self.cols[k], np.asarray(v).astype(self.cols[k].dtype)])
+        self.cols = Priced.concat([self.cols, new])
 
     def add_cuts(self, new) -> None:
         """Add cover-connectivity cuts ``(bit, set mask)`` over every column present."""
         new = [c for c in new if c not in set(self.cuts)]
         if not new:
             return
-        sp, ep = self._positions(self.cols["start"], self.cols["end"])
-        coef = cover_cuts.coefficients(sp, ep, self.cols["cover"], new)
+        sp, ep = self._positions(self.cols.start, self.cols.end)
+        coef = cover_cuts.coefficients(sp, ep, self.cols.cover, new)
         starts, idx = [], []
         for k in range(len(new)):
             starts.append(sum(len(i) for i in idx))
@@ -161,21 +157,19 @@ class RestrictedMaster:
     def reduced_costs(self, duals: np.ndarray) -> np.ndarray:
         """Each present column's reduced cost under ``duals`` (by the same pricing rule)."""
         prize, const = self.prices(duals)
-        sp, ep = self._positions(self.cols["start"], self.cols["end"])
-        cov = ((self.cols["cover"][:, None] >> np.arange(self.n_bits, dtype=np.uint64)[None, :])
+        sp, ep = self._positions(self.cols.start, self.cols.end)
+        cov = ((self.cols.cover[:, None] >> np.arange(self.n_bits, dtype=np.uint64)[None, :])
                & np.uint64(1)).astype(float)
-        return self.cols["cost"] - (cov * prize[sp, ep]).sum(axis=1) - const[sp, ep]
+        return self.cols.cost - (cov * prize[sp, ep]).sum(axis=1) - const[sp, ep]
 
     def separate(self, x: np.ndarray, most: int = 60) -> list[tuple[int, int]]:
-        sp, ep = self._positions(self.cols["start"], self.cols["end"])
-        return cover_cuts.separate(sp, ep, self.cols["cover"], x, n_rnps=self.g, root_pos=self.root,
+        sp, ep = self._positions(self.cols.start, self.cols.end)
+        return cover_cuts.separate(sp, ep, self.cols.cover, x, n_rnps=self.g, root_pos=self.root,
                                    n_bits=self.n_bits, known=self.cuts, most=most)
 
 
-def plan_columns(instance: Instance, plan: Plan):
-    """The sorties of a feasible plan as columns ``(start, end, cover, flown, driven, cost)``."""
-    from .columns import TargetBits
-
+def plan_columns(instance: Instance, plan: Plan) -> Priced:
+    """The sorties of a feasible plan as columns (their own routes and costs)."""
     bits = TargetBits.of(instance)
     index = {n.id: i for i, n in enumerate(instance.nodes)}
     ev = evaluate(instance, plan)
@@ -189,9 +183,7 @@ def plan_columns(instance: Instance, plan: Plan):
         out["flown"].append(flown)
         out["driven"].append(route)
         out["cost"].append(s.departure_s - s.takeoff_s)
-    return (np.array(out["start"], dtype=np.int64), np.array(out["end"], dtype=np.int64),
-            np.array(out["cover"], dtype=np.uint64), np.array(out["flown"], dtype=np.uint64),
-            np.array(out["driven"], dtype=np.uint64), np.array(out["cost"], dtype=float))
+    return Priced.of(**out)
 
 
 @dataclass
@@ -220,9 +212,9 @@ def column_generation(instance: Instance, space: SortieSpace, incumbent: Plan, *
     started = time.perf_counter()
     rmp = RestrictedMaster(instance, space, log=log)
     seeded = plan_columns(instance, incumbent)
-    rmp.add_columns(*seeded)
+    rmp.add_columns(seeded)
     out = Relaxation()
-    scale = max(1.0, float(np.sum(rmp.cols["cost"])))
+    scale = max(1.0, float(np.sum(seeded.cost)))
     while deadline is None or time.perf_counter() < deadline:
         value, x, duals = rmp.solve()
         out.rounds += 1
@@ -230,8 +222,7 @@ def column_generation(instance: Instance, space: SortieSpace, incumbent: Plan, *
         priced, _ = space.scan(prize, const, -PRICING_TOLERANCE * scale, per_pair=per_pair, cap=4 * max_new * 100)
         if len(priced):
             best = np.argsort(priced.reduced_cost, kind="stable")[:max_new]
-            rmp.add_columns(priced.start[best], priced.end[best], priced.cover[best], priced.flown[best],
-                            priced.driven[best], priced.cost[best])
+            rmp.add_columns(priced.take(best))
             continue
         # No column prices out: value bounds every plan.
         if value > out.bound:
@@ -244,10 +235,7 @@ def column_generation(instance: Instance, space: SortieSpace, incumbent: Plan, *
         rmp.add_cuts(new)
     out.columns = len(rmp)
     # The priced columns (the incumbent's own sorties, first, are not pairs of the space).
-    n = len(seeded[0])
-    cols = {k: v[n:] for k, v in rmp.cols.items()}
-    out.pool = Priced(cols["start"], cols["end"], cols["cover"], cols["flown"], cols["driven"], cols["cost"],
-                      np.zeros(len(cols["cost"])))
+    out.pool = rmp.cols.take(slice(len(seeded), None))
     return out
 
 

@@ -102,9 +102,17 @@ class _Walks:
     drive: np.ndarray
 
 
+_PRICED_DTYPES = {"start": np.int64, "end": np.int64, "cover": np.uint64, "flown": np.uint64,
+                  "driven": np.uint64, "cost": float, "reduced_cost": float}
+
+
 @dataclass(frozen=True)
 class Priced:
-    """Pairs found by :meth:`SortieSpace.scan`: one entry per column, parallel arrays."""
+    """Sortie columns as parallel arrays: node indices of the ends, masks, cost (seconds).
+
+    ``reduced_cost`` is the one under the duals of the scan that found them
+    (:meth:`SortieSpace.scan`), zero for columns that did not come from a scan.
+    """
 
     start: np.ndarray
     end: np.ndarray
@@ -116,6 +124,21 @@ class Priced:
 
     def __len__(self) -> int:
         return len(self.cost)
+
+    @classmethod
+    def of(cls, **arrays) -> Priced:
+        """From array-likes, cast to the field types; a missing ``reduced_cost`` is zero."""
+        arrays.setdefault("reduced_cost", np.zeros(len(arrays["cost"])))
+        return cls(**{k: np.asarray(arrays[k]).astype(t) for k, t in _PRICED_DTYPES.items()})
+
+    @classmethod
+    def concat(cls, parts) -> Priced:
+        """The columns of ``parts`` in order (none: an empty set)."""
+        return cls.of(**{k: np.concatenate([getattr(p, k) for p in parts]) if parts else [] for k in _PRICED_DTYPES})
+
+    def take(self, idx) -> Priced:
+        """The columns at ``idx`` (an index array, mask or slice)."""
+        return Priced(**{k: getattr(self, k)[idx] for k in _PRICED_DTYPES})
 
 
 class SortieSpace:
@@ -261,7 +284,7 @@ class SortieSpace:
 
     def _priced(self, parts) -> Priced:
         power, wait_power, fixed, inv_rate, _ = self.params
-        cols = {k: [] for k in ("start", "end", "cover", "flown", "driven", "cost", "reduced_cost")}
+        found = []
         for a, b, fi, wi, rc in parts:
             s, e = self.rnps[a], self.rnps[b]
             masks, _, lengths = self.flights[a]
@@ -270,16 +293,10 @@ class SortieSpace:
             driven = walks.masks[wi].astype(np.uint64)
             f, d = lengths[b][fi], walks.drive[wi]
             energy = power * f + wait_power * np.maximum(0.0, d - f)
-            cols["start"].append(np.full(len(fi), s))
-            cols["end"].append(np.full(len(fi), e))
-            cols["cover"].append(flown | driven | np.uint64(self.bits.mask([s, e])))
-            cols["flown"].append(flown)
-            cols["driven"].append(driven)
-            cols["cost"].append(np.maximum(f, d) + fixed + energy * inv_rate)
-            cols["reduced_cost"].append(rc)
-        dtypes = {"start": np.int64, "end": np.int64, "cover": np.uint64, "flown": np.uint64,
-                  "driven": np.uint64, "cost": float, "reduced_cost": float}
-        return Priced(**{k: (np.concatenate(v) if v else np.zeros(0)).astype(dtypes[k]) for k, v in cols.items()})
+            found.append(Priced.of(start=np.full(len(fi), s), end=np.full(len(fi), e),
+                                   cover=flown | driven | np.uint64(self.bits.mask([s, e])), flown=flown,
+                                   driven=driven, cost=np.maximum(f, d) + fixed + energy * inv_rate, reduced_cost=rc))
+        return Priced.concat(found)
 
     def columns_of(self, priced: Priced) -> Columns:
         """The priced pairs as a :class:`~.columns.Columns` set, one (cheapest) per (start, end, cover)."""
