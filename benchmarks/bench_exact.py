@@ -30,6 +30,8 @@ from coroute.solver import solve as coroute_solve
 from solvers.exact import SOLVER_VERSION, solve
 
 ROOT = Path(__file__).resolve().parent.parent
+#: What the price-and-enumerate path reports in ``info``, kept per run in the CSV.
+PRICING_INFO = ("flight_masks", "space_s", "cg_rounds", "cg_columns", "cg_cuts", "cg_s")
 
 
 def _plan_dict(plan) -> list[dict]:
@@ -129,6 +131,7 @@ def main(argv=None) -> int:
             "gap_bound": gap, "runtime_s": round(wall, 3),
             "columns": result.info.get("columns", result.info.get("gap_columns")),
             "lp_bound_s": result.info.get("lp_bound_s"), "method": result.info.get("method"),
+            **{k: result.info.get(k) for k in PRICING_INFO},
             "time_limit_s": args.time_limit, "machine": machine, "date": date,
             "warm_start": args.warm_start or "", "plan_by": _plan_by(instance, result, initial, args.warm_start),
             "subsets": " ".join(f"{s['aois']}:{s['bound_s'] / 60:.2f}{'' if s['proven'] else '?'}"
