@@ -21,6 +21,7 @@ from .solver import (
     AnyOf,
     IterationLimit,
     NoImprovement,
+    SolverParameterError,
     TimeLimit,
     UnknownSolverError,
     available_solvers,
@@ -306,6 +307,9 @@ def build_parser() -> argparse.ArgumentParser:
     from .replan.cli import register as register_replan
 
     register_replan(sub, params_from=_params, user_error=UserError, print_json=_print_json)
+    from .mission.cli import register as register_mission
+
+    register_mission(sub, params_from=_params, user_error=UserError)
     _register_plugin_commands(sub)
     return parser
 
@@ -358,7 +362,7 @@ def main(argv: list[str] | None = None) -> int:
         except SystemExit as exc:  # --help: argparse printed it and asks to exit
             return exc.code if isinstance(exc.code, int) else 0
         return args.func(args)
-    except (UserError, MissionFileError, InstanceError, UnknownSolverError) as exc:
+    except (UserError, MissionFileError, InstanceError, UnknownSolverError, SolverParameterError) as exc:
         _print_error(str(exc))
     except BrokenPipeError:  # `coroute table DIR | head`: the reader left; nothing to report
         _silence_stdout()

@@ -59,6 +59,9 @@ STATE, UAV, UGV = (str(DATA / f"tiny.{k}.yaml") for k in ("state", "uav", "ugv")
 FINISHED = ROOT / "finished-bench"
 with contextlib.redirect_stdout(io.StringIO()):
     assert main(["bench", STATE, "--solvers", "greedy", "--out", str(FINISHED)]) == 0
+# toursplit's kernels are compiled (numba) on first use, which on a cold cache and a loaded machine can
+# take longer than the hang guard: compile them here, outside any timed case.
+coroute.solver.solve(read_state(STATE), "toursplit", seed=0, stop=coroute.solver.IterationLimit(1))
 
 
 def option(name: str, good: list[str], bad: list[str]):
