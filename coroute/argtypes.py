@@ -68,3 +68,18 @@ def non_negative(text: str) -> float:
     if not math.isfinite(value) or value < 0:
         raise argparse.ArgumentTypeError(f"must be a finite number >= 0 (got {text!r})")
     return value
+
+
+def probability(text: str) -> float:
+    """A probability of a fault: a number from 0 up to, not including, 1."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number (got {text!r})") from None
+    if not 0.0 <= value < 1.0:
+        raise argparse.ArgumentTypeError(f"must be a number from 0 up to 1, 1 excluded (got {text!r})")
+    return value
+
+
+#: ``--port``: a TCP/UDP port, 0 for any free one.
+port = integer(0, 65535)

@@ -35,7 +35,7 @@ def test_mission_run_writes_the_journal_and_the_simulators_files(tmp_path, capsy
     (["mission", "run", STATE, "--solver", "nope"], "unknown solver 'nope'"),
     (["mission", "run", STATE, "--iterations", "5", "--time-limit", "1"], "give one of --iterations and --time-limit"),
     (["mission", "run", STATE, "--energy-share", "1.5"], "--energy-share must be in (0, 1]"),
-    (["mission", "run", STATE, "--no-such-option"], None),
+    (["mission", "run", STATE, "--no-such-option"], "unrecognized arguments: --no-such-option"),
     (["mission", "run", "missing.yaml"], "no such file: missing.yaml"),
     (["mission", "run", STATE, "--events", STATE], "unknown key 'frame'"),
     (["mission", "run", STATE, "--web-host", "0.0.0.0"], "listens on loopback only"),

@@ -8,7 +8,10 @@ from pathlib import Path
 import pytest
 
 from coroute import evaluate
+from coroute.actions import EMERGENCY_LAND, RECOVER, Action, plan_actions
 from coroute.io import dump_action_plans, dump_live_state, dump_state, parse_action_plans, parse_state
+from coroute.io.actions import typed_action_plan_doc
+from coroute.io.emit import dump
 from coroute.live import Airborne, Docked, LiveState, UGVState
 from coroute.solver import IterationLimit, solve
 
@@ -46,6 +49,20 @@ LIVE_AIRBORNE = dump_live_state(LiveState(INSTANCE, Airborne(60.0, 70.0, 1800.0,
                                           served=frozenset({"A0"}), next_ins_id=5))
 LIVE_DOCKED = dump_live_state(LiveState(INSTANCE, Docked("R1", 1200.0), UGVState("R1"), clock_s=90.0,
                                         served=frozenset({"A0", "R0"}), next_ins_id=7))
+
+
+def _typed_plans() -> tuple[str, str]:
+    """A replanner's typed plans, mid-mission: version 3, ins_ids from 10, the clock at 100 s, and an
+    emergency landing off any node that the UGV recovers at R1."""
+    plans = plan_actions(INSTANCE, parse_action_plans(INSTANCE, UAV, UGV), start_time_s=100.0, first_ins_id=10,
+                         version=3)
+    last = plans.next_ins_id
+    uav = plans.uav.with_actions([*plans.uav, Action(EMERGENCY_LAND, last, None, 80.0, 40.0, 300.0)])
+    ugv = plans.ugv.with_actions([*plans.ugv, Action(RECOVER, last, "R1", 100.0, 0.0, 320.0)])
+    return dump(typed_action_plan_doc(INSTANCE, uav)), dump(typed_action_plan_doc(INSTANCE, ugv))
+
+
+TYPED_UAV, TYPED_UGV = _typed_plans()
 
 
 EVENTS = """\

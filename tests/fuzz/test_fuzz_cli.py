@@ -22,11 +22,13 @@ import pytest
 from fuzzing import RECORD, attempt, check_exit, fuzz_settings
 from hypothesis import given
 from hypothesis import strategies as st
-from missions import DISTURBANCE, EVENTS
+from missions import DISTURBANCE, EVENTS, INSTANCE, LIVE_AIRBORNE
 
 import coroute.solver
+from coroute.actions import ActionPlans, plan_actions
 from coroute.cli import main
-from coroute.io import read_state
+from coroute.io import read_action_plans, read_state
+from coroute.io.actions import write_typed_action_plans
 
 DATA = Path(__file__).resolve().parents[1] / "io" / "data"
 WORK = tempfile.TemporaryDirectory(prefix="coroute-fuzz-cli-")
@@ -59,6 +61,11 @@ STATE, UAV, UGV = (str(DATA / f"tiny.{k}.yaml") for k in ("state", "uav", "ugv")
 FINISHED = ROOT / "finished-bench"
 with contextlib.redirect_stdout(io.StringIO()):
     assert main(["bench", STATE, "--solvers", "greedy", "--out", str(FINISHED)]) == 0
+# coroute replan's inputs: the tiny mission 30 s in, the UAV on its way to A0, and the plans still to do.
+LIVE_FILE, REST_UAV, REST_UGV = (str(ROOT / f"live.{k}.yaml") for k in ("state", "uav", "ugv"))
+Path(LIVE_FILE).write_text(LIVE_AIRBORNE)
+_plans = plan_actions(INSTANCE, read_action_plans(INSTANCE, UAV, UGV))
+write_typed_action_plans(INSTANCE, ActionPlans(_plans.uav.after(1), _plans.ugv.after(1)), REST_UAV, REST_UGV)
 # toursplit's kernels are compiled (numba) on first use, which on a cold cache and a loaded machine can
 # take longer than the hang guard: compile them here, outside any timed case.
 coroute.solver.solve(read_state(STATE), "toursplit", seed=0, stop=coroute.solver.IterationLimit(1))
@@ -92,10 +99,12 @@ def a_file(draw, good: str) -> tuple[str, bool]:
     return (good, True) if name == "good" else BAD_FILES[name]
 
 
+COMMANDS = ("solve", "evaluate", "generate", "bench", "table", "export", "simulate", "solvers")
+
+
 @st.composite
 def command_lines(draw) -> tuple[list[str], set[int]]:
-    command = draw(st.sampled_from(["solve", "solve", "evaluate", "generate", "bench", "table", "export", "simulate",
-                                    "solvers", "other"]))
+    command = draw(st.sampled_from(["solve", *COMMANDS, "other"]))
     argv, good = [command], True
 
     def add(drawn):
@@ -186,23 +195,77 @@ def run_in_process(argv: list[str]) -> tuple[int, str]:
 @given(command_lines())
 def test_random_command_lines(case):
     argv, allowed = case
-    _, (code, err) = attempt("command line", lambda: run_in_process(argv), argv)
-    check_exit("command line", code, err, allowed, argv)
+    target = f"cli {argv[0] if argv[0] in COMMANDS else 'other'}"
+    _, (code, err) = attempt(target, lambda: run_in_process(argv), argv)
+    check_exit(target, code, err, allowed, argv)
     if allowed == {2} and "--out" in argv:
         out = Path(argv[argv.index("--out") + 1])
         if out.name.startswith("out-") and out.is_dir():  # a fresh folder: a refused command wrote nothing
             assert not [p for p in out.rglob("*") if p.is_file()], argv
 
 
+@st.composite
+def one_bad_value(draw, command: list[str], files: list[str], options: list[tuple[str, list[str], list[str]]]):
+    """``command`` with ``files`` and ``options`` (name, good values, bad values): all good (a run), or exactly one
+    value bad (a bad file or option), so that the runs these commands make are frequent enough to count."""
+    slots = len(files) + len(options) + 1  # the last one: --out
+    bad = draw(st.sampled_from([None, *range(slots)]))
+    argv = list(command)
+    for k, good_file in enumerate(files):
+        argv.append(draw(st.sampled_from([v[0] for v in BAD_FILES.values()])) if bad == k else good_file)
+    for k, (name, good, bad_values) in enumerate(options, start=len(files)):
+        if bad == k:
+            argv += [name, draw(st.sampled_from(bad_values))]
+        elif good and draw(st.booleans()):
+            argv += [name, draw(st.sampled_from(good))]
+    path, ok = out_folder(draw) if bad == slots - 1 else (str(ROOT / f"out-{next(_fresh)}"), True)
+    argv += ["--out", path]
+    return argv, {2} if bad is not None and (bad != slots - 1 or not ok) else {0, 1}
+
+
+def run_checked(target: str, case) -> None:
+    argv, allowed = case
+    _, (code, err) = attempt(target, lambda: run_in_process(argv), argv)
+    check_exit(target, code, err, allowed, argv)
+
+
+@fuzz_settings(20)
+@given(one_bad_value(["mission", "run"], [STATE], [
+    # A good run flies the tiny mission at 1000x on loopback, about a second.
+    ("--solver", ["greedy"], ["nope"]), ("--time-scale", ["1000"], ["0", "nan", "-5"]),
+    ("--iterations", ["5"], ["0", "-3", "x"]), ("--seed", ["2"], ["-1", "2147483648"]),
+    ("--disturbance", ["paper", DISTURBANCE_FILE], ["windy", BAD_FILES["deep"][0], STATE]),
+    ("--events", [EVENTS_FILE], [BAD_FILES["utf16"][0], UAV]), ("--web-port", [], ["70000", "-1", "http"]),
+    ("--loss", ["0.1"], ["1", "nan", "-0.5"]), ("--fault-seed", ["4"], ["-5", "x"]),
+    ("--energy-share", ["0.9"], ["0", "inf"]), ("--mission-timeout", ["600"], ["nan", "-1"]),
+    ("--param", [], ["bogus=1", "x={", "novalue"]), ("--replanner", [], ["nope"]),
+]).map(lambda case: (case[0] + ["--quiet", "--no-web"] + (["--time-scale", "1000"] if "--time-scale" not in case[0]
+                                                             else []), case[1])))
+def test_mission_command_lines(case):
+    run_checked("cli mission", case)
+
+
+@pytest.mark.xfail(strict=True, raises=ValueError, reason="the mission manager fires rarp at the last landing "
+                   "with a live state still airborne and no landing ahead (PlanStateError, a traceback)")
+def test_a_mission_run_with_rarp():
+    run_in_process(["mission", "run", STATE, "--replanner", "rarp", "--solver", "greedy", "--time-scale", "1000",
+                    "--quiet", "--no-web", "--out", str(ROOT / f"out-{next(_fresh)}")])
+
+
+@fuzz_settings(25)
+@given(one_bad_value(["replan"], [LIVE_FILE, REST_UAV, REST_UGV], [
+    ("--replanner", ["rarp", "proactive", "none"], ["nope", ""]), ("--trigger", ["late"], ["soon", ""]),
+    ("--param", [], ["bogus=1", "x=!!float abc", "=1"]),
+]))
+def test_replan_command_lines(case):
+    run_checked("cli replan", case)
+
+
 @pytest.mark.parametrize("solver", ["greedy", "toursplit", "maini", "ortools", "exact"])
 def test_unknown_solver_parameters_are_one_line(solver, tmp_path):
     instance = read_state(STATE)
-    try:
+    with pytest.raises(coroute.solver.SolverParameterError, match="ronuds"):
         coroute.solver.solve(instance, solver, stop=coroute.solver.IterationLimit(1), ronuds=3)
-    except coroute.solver.SolverParameterError:
-        pass
-    except TypeError:
-        pytest.skip(f"{solver} refuses an unknown parameter with a TypeError, not the core's SolverParameterError")
     code, err = run_in_process(["solve", STATE, "--solver", solver, "--param", "ronuds=3", "--out", str(tmp_path)])
     check_exit("command line", code, err, {2}, solver)
     assert "ronuds" in err
@@ -225,3 +288,17 @@ def test_the_console_script(argv, expected):
     proc = subprocess.run(command + argv, capture_output=True, text=True, timeout=120)
     RECORD.add("console script", "ran", time.perf_counter() - start, " ".join(argv))
     check_exit("console script", proc.returncode, proc.stderr, {expected}, argv)
+
+
+@pytest.mark.parametrize("argv", [["solvers"], ["--help"], ["table", str(FINISHED)]], ids=["solvers", "help", "table"])
+def test_a_reader_that_left_is_no_error(argv):
+    """``coroute table DIR | head``: the pipe closes before the output is written; no traceback, no message."""
+    script = Path(sys.executable).with_name("coroute")
+    command = [str(script)] if script.exists() else [sys.executable, "-m", "coroute.cli"]
+    read_end, write_end = os.pipe()
+    os.close(read_end)  # the reader has gone before the first line
+    try:
+        proc = subprocess.run(command + argv, stdout=write_end, stderr=subprocess.PIPE, text=True, timeout=120)
+    finally:
+        os.close(write_end)
+    assert proc.stderr == "" and proc.returncode in (0, 1), (proc.returncode, proc.stderr)

@@ -25,6 +25,8 @@ from missions import (
     PLAN,
     ROOMY,
     STATE,
+    TYPED_UAV,
+    TYPED_UGV,
     UAV,
     UGV,
     plan_and_check,
@@ -42,6 +44,7 @@ from coroute.io import (
     read_state,
     text,
 )
+from coroute.io.actions import parse_typed_action_plans, typed_action_plan_doc
 from coroute.io.emit import dump
 from coroute.io.events import events_doc, parse_events
 from coroute.sim.disturbance import parse_disturbance
@@ -83,6 +86,18 @@ def test_mutated_action_plans(case):
                                                                      ugv_source="g.yaml"), text_)
     if outcome == "ok":
         attempt("action plans", lambda: evaluate(INSTANCE, plan), text_)
+
+
+@fuzz_settings(200)
+@given(st.booleans().flatmap(lambda uav: mutated_text(TYPED_UAV if uav else TYPED_UGV).map(lambda t: (uav, t))))
+def test_mutated_typed_action_plans(case):
+    mutated_uav, text_ = case
+    uav, ugv = (text_, TYPED_UGV) if mutated_uav else (TYPED_UAV, text_)
+    outcome, plans = attempt("typed action plans", lambda: parse_typed_action_plans(
+        INSTANCE, uav, ugv, uav_source="u.yaml", ugv_source="g.yaml"), text_)
+    if outcome == "ok":  # what reads writes back the same
+        again = (dump(typed_action_plan_doc(INSTANCE, p)) for p in (plans.uav, plans.ugv))
+        attempt("typed action plans", lambda: parse_typed_action_plans(INSTANCE, *again) == plans, text_)
 
 
 @fuzz_settings(200)
