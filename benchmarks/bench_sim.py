@@ -15,7 +15,7 @@
     percentile (wall clock) and the CPU time per mission, for the field and rarp scenarios too. Writes
     ``sim_throughput.csv`` and ``.md``.
 
-Timings: run it as ``flock /work/brief/bench.lock nice -n 5 python benchmarks/bench_sim.py throughput``
+Timings: run it as ``nice -n 5 python benchmarks/bench_sim.py throughput``
 on a shared machine, and compare only numbers from one run.
 """
 

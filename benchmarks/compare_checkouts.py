@@ -5,7 +5,7 @@ other checkout a plain source tree (no install needed), then run from this repos
 
     git archive main | tar -x -C /tmp/main-tree
     nice -n 15 python benchmarks/compare_checkouts.py plans /tmp/main-tree
-    flock /work/brief/bench.lock nice -n 5 python benchmarks/compare_checkouts.py speed /tmp/main-tree
+    nice -n 5 python benchmarks/compare_checkouts.py speed /tmp/main-tree
 
 ``plans`` runs greedy, toursplit (IterationLimit(300)), maini, ortools (IterationLimit(30)) and
 exact on the first paper instances, rarp and field, each with a full and a 40 % start, in both
