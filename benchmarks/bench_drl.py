@@ -98,7 +98,8 @@ def run_mode(instance, suite: str, mode: str, checkpoint: str | None, seed: int,
         "samples": samples, "seed": seed, "time_limit_s": "" if limit is None else f"{limit:.4f}",
         "mission_time_s": f"{result.objective_s:.3f}", "mission_time_min": f"{result.objective_s / 60:.3f}",
         "status": str(result.status), "feasible": result.feasible, "runtime_s": f"{result.runtime_s:.4f}",
-        "fallback": result.info.get("fallback", ""), "load_1min": f"{os.getloadavg()[0]:.2f}", "machine": machine_tag(),
+        "fallback": fallback.used if (fallback := result.info.get("fallback")) else "",
+        "load_1min": f"{os.getloadavg()[0]:.2f}", "machine": machine_tag(),
     }
 
 

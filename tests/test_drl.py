@@ -274,9 +274,26 @@ def test_sampling_trace_improves_to_the_objective(tiny_checkpoint):
     assert objectives[-1] == pytest.approx(result.objective_s, rel=1e-6)
 
 
+@pytest.mark.parametrize(("solver", "params", "parameter"), [
+    ("drl-sample", {"samples": 0}, "samples"),
+    ("drl-sample", {"samples": "many"}, "samples"),
+    ("drl-sample", {"samples": 2.5}, "samples"),
+    ("drl-aug", {"symmetries": 9}, "symmetries"),
+    ("drl-greedy", {"device": "toaster"}, "device"),
+    ("drl-greedy", {"checkpoint": 3}, "checkpoint"),
+    ("drl-greedy", {"samples": 10}, "samples"),  # a parameter of drl-sample only
+    ("drl-aug", {"colour": "red"}, "colour"),
+])
+def test_solver_bad_parameters_are_named(solver, params, parameter, tiny_checkpoint):
+    from coroute import SolverParameterError
+    from coroute.solver import get_solver
+
+    with pytest.raises(SolverParameterError) as err:
+        get_solver(solver)(paper("U15G5", 0), **{"checkpoint": tiny_checkpoint, **params})
+    assert err.value.solver == solver and err.value.parameter == parameter
+
+
 def test_solver_bad_input(tiny_checkpoint):
-    with pytest.raises(ValueError, match="samples"):
-        solve_sample(paper("U15G5", 0), checkpoint=tiny_checkpoint, samples=0)
     with pytest.raises(FileNotFoundError, match="not found"):
         solve_greedy(paper("U15G5", 0), checkpoint="no-such-checkpoint")
 

@@ -40,7 +40,15 @@ from coroute.generate import (
     parse_size,
 )
 from coroute.generate import paper as paper_instance
-from coroute.tables import ENERGY_TOLERANCE, SortieRule, Tables, recharge_time, sortie_energy, within_budget
+from coroute.tables import (
+    ENERGY_TOLERANCE,
+    SortieRule,
+    Tables,
+    flight_energy,
+    recharge_time,
+    sortie_energies,
+    within_budget,
+)
 
 DTYPE = torch.float64
 
@@ -68,8 +76,9 @@ class Batch:
         (:attr:`coroute.Instance.start_index`; the depot unless the mission is under way).
     rule
         The :class:`coroute.tables.SortieRule` of each instance, every field a ``[B]`` float64
-        tensor: the environment applies the core's rules (:func:`coroute.tables.sortie_energy`,
-        :func:`~coroute.tables.recharge_time`, the limits with the evaluator's tolerance) to it.
+        tensor: the environment applies the core's rules (:func:`coroute.tables.sortie_energies`,
+        :func:`~coroute.tables.flight_energy`, :func:`~coroute.tables.recharge_time`, the limits
+        with the evaluator's tolerance) to it.
     hop_ok
         ``[B, R, R]`` bool: an empty sortie ``s -> r`` fits a full battery.
     hop_dist
@@ -126,12 +135,20 @@ class Batch:
         return SortieRule(*(t.view(shape) for t in self.rule))
 
     def energy(self, fly: torch.Tensor, drive: torch.Tensor) -> torch.Tensor:
-        """The sortie energy (:func:`coroute.tables.sortie_energy`); ``fly``/``drive`` lead with the batch."""
-        return sortie_energy(self.rule_for(max(fly.dim(), drive.dim())), fly, drive)
+        """The sortie energy (:func:`coroute.tables.sortie_energies`); ``fly``/``drive`` lead with the batch."""
+        return _sortie_energies(self.rule_for(max(fly.dim(), drive.dim())), fly, drive)
+
+    def flight_energy(self, fly: torch.Tensor) -> torch.Tensor:
+        """The energy of the flight alone, no wait (:func:`coroute.tables.flight_energy`)."""
+        return flight_energy(self.rule_for(fly.dim()), fly)
 
     def recharge(self, refill: torch.Tensor) -> torch.Tensor:
         """The recharge time that refills ``refill`` joules (:func:`coroute.tables.recharge_time`)."""
         return recharge_time(self.rule_for(refill.dim()), refill)
+
+    def to_fields(self) -> dict:
+        """The batch's fields by name (its rule as a dict by field name), for :meth:`from_fields`."""
+        return {f.name: v._asdict() if isinstance(v := getattr(self, f.name), SortieRule) else v for f in fields(self)}
 
     def _map(self, function) -> Batch:
         """The batch with ``function`` applied to every tensor."""
@@ -142,19 +159,21 @@ class Batch:
 
     @classmethod
     def from_fields(cls, state: dict) -> Batch:
-        """A batch from its fields (as :meth:`coroute_solvers.drl.train.Trainer.save` stores them).
+        """A batch from its fields (as :meth:`to_fields` gives them and training checkpoints store them).
 
         Also reads the fields of batches saved before the core's rule record existed (``depot``
         and seven scalar tensors instead of ``start`` and ``rule``, no ``nearest_rnp``), so that
         training runs checkpointed then go on.
         """
         state = dict(state)
-        if "rule" not in state:
+        if isinstance(state.get("rule"), dict):
+            state["rule"] = SortieRule(**state["rule"])
+        elif "rule" not in state:
             tolerance = 1 + ENERGY_TOLERANCE
             limit, first_limit = state.pop("usable"), state.pop("first_usable")
             state["rule"] = SortieRule(
                 power_w=state.pop("power"), wait_power_w=state.pop("wait_power"), fixed_s=state.pop("fixed"),
-                rate_w=state.pop("rate"), usable_j=limit / tolerance, first_usable_j=first_limit / tolerance,
+                s_per_j=1.0 / state.pop("rate"), usable_j=limit / tolerance, first_usable_j=first_limit / tolerance,
                 first_deficit_j=state.pop("deficit"), limit_j=limit, first_limit_j=first_limit)
             state["start"] = state.pop("depot")
         if "nearest_rnp" not in state:
@@ -179,12 +198,19 @@ class Batch:
         return self._map(lambda t: t[index])
 
 
+def _sortie_energies(rule: SortieRule, fly: torch.Tensor, drive: torch.Tensor) -> torch.Tensor:
+    """:func:`coroute.tables.sortie_energies` on tensors, through numpy views of them (no copy on the CPU)."""
+    as_array = lambda t: t.detach().cpu().numpy()  # noqa: E731
+    energy = sortie_energies(SortieRule(*map(as_array, rule)), as_array(fly), as_array(drive))
+    return torch.from_numpy(np.asarray(energy, dtype=np.float64)).to(fly.device)
+
+
 def _derive(fly: torch.Tensor, drive: torch.Tensor, cover: torch.Tensor, rule: SortieRule):
     """Full-battery hop feasibility, hop distances and which targets each RNP can serve."""
     n_rnp = drive.shape[1]
     rule3 = SortieRule(*(t.view(-1, 1, 1) for t in rule))
     fly_rr = fly[:, :n_rnp, :n_rnp]
-    hop_energy = sortie_energy(rule3, fly_rr, drive)
+    hop_energy = _sortie_energies(rule3, fly_rr, drive)
     hop_ok = within_budget(rule3, hop_energy)
     hop_cost = torch.maximum(fly_rr, drive) + recharge_time(rule3, hop_energy)
     dist = torch.where(hop_ok, hop_cost, torch.full_like(hop_cost, math.inf))
@@ -195,7 +221,7 @@ def _derive(fly: torch.Tensor, drive: torch.Tensor, cover: torch.Tensor, rule: S
     # Node j flown over from r: fly r -> j -> r', UGV r -> r'.
     via = fly[:, :n_rnp, :].unsqueeze(-1) + fly[:, :, :n_rnp].unsqueeze(1)  # [B, R, M, R']
     rule4 = SortieRule(*(t.view(-1, 1, 1, 1) for t in rule))
-    serve_node = within_budget(rule4, sortie_energy(rule4, via, drive.unsqueeze(2))).any(-1)
+    serve_node = within_budget(rule4, _sortie_energies(rule4, via, drive.unsqueeze(2))).any(-1)
     serve_rnp = (hop_ok.unsqueeze(-1) & cover).any(2)
     return hop_ok, dist, serve_node, serve_rnp
 

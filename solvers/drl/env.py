@@ -9,7 +9,7 @@ RNP, the time so far). An action is a node of the :class:`~coroute_solvers.drl.b
   dearer than flying over it and on);
 - an **RNP** ``r``: land there, closing the sortie that took off at ``s``. The UGV drives
   ``s -> r`` on the shortest road path, covering every RNP on it. The sortie lasts
-  ``max(fly, drive)``, uses the energy of the core's rule (:func:`coroute.tables.sortie_energy`)
+  ``max(fly, drive)``, uses the energy of the core's rule (:func:`coroute.tables.sortie_energies`)
   and is followed by its recharge (:func:`coroute.tables.recharge_time`; the first one also
   refills a partial start's deficit); the next sortie takes off at ``r`` with a full battery.
 
@@ -84,8 +84,7 @@ class State:
 
 def energy_left(batch: Batch, state: State) -> torch.Tensor:
     """``[B]`` float32 ``(budget - P fly) / (alpha E)``: the normalised energy left in the sortie."""
-    spent = batch.energy(state.fly, torch.zeros_like(state.fly))  # flying so far, no wait
-    return ((state.budget - spent) / batch.rule.limit_j).float()
+    return ((state.budget - batch.flight_energy(state.fly)) / batch.rule.limit_j).float()
 
 
 def reset(batch: Batch) -> State:
@@ -131,8 +130,7 @@ def _closable_after(batch: Batch, state: State, drive: torch.Tensor, shortcut: b
     rows = torch.arange(batch.size, device=batch.fly.device)
     to_node = state.fly.unsqueeze(1) + batch.fly[rows, state.current]  # [B, M]
     if shortcut:
-        via = to_node + batch.nearest_rnp
-        return batch.energy(via, via) <= state.budget.unsqueeze(1)  # drive = fly: no wait, as for every RNP
+        return batch.flight_energy(to_node + batch.nearest_rnp) <= state.budget.unsqueeze(1)
     via = to_node.unsqueeze(2) + batch.fly[:, :, : batch.n_rnp]  # [B, M, R]
     return (batch.energy(via, drive.unsqueeze(1)) <= state.budget.view(-1, 1, 1)).any(dim=2)
 

@@ -14,13 +14,15 @@ U30G10 policy on larger instances).
 
 Every plan is scored by :func:`coroute.evaluate` through :meth:`SolveResult.of`. Where no
 rollout finishes (an RNP target coverable only by a UGV detour, outside the policy's action
-space, or a time limit too short for one rollout) the ``greedy`` solver's plan is returned
-instead, and ``info["fallback"]`` says so.
+space, or a time limit too short for one rollout) the shared fallback plan
+(:func:`coroute_solvers.common.fallback_plan`) is returned instead, and ``info["fallback"]``
+(a :class:`~coroute_solvers.common.Fallback`) says so.
 """
 
 from __future__ import annotations
 
 import math
+import os
 import time
 from dataclasses import dataclass, field
 from functools import lru_cache, partial
@@ -29,7 +31,16 @@ from pathlib import Path
 import torch
 
 from coroute import Instance, SolveResult
-from coroute.solver import Progress, StoppingCriterion, TracePoint, get_solver, time_limit_of
+from coroute.solver import (
+    Progress,
+    SolverParameterError,
+    StoppingCriterion,
+    TracePoint,
+    check_number,
+    check_parameters,
+    time_limit_of,
+)
+from coroute_solvers.common import Fallback, fallback_plan
 
 from . import checkpoint as checkpoints
 from .augment import SYMMETRIES, first_actions, symmetric
@@ -184,6 +195,28 @@ def _augmented(search: _Search, model: AttentionModel, batch: Batch, symmetries:
     return {"symmetries": done, "starts": len(starts), "rollouts": search.rollouts}
 
 
+def _options(solver: str, params: dict, **defaults) -> dict:
+    """``params`` checked against what ``solver`` takes (``checkpoint``, ``device`` and ``defaults``'s keys).
+
+    Raises
+    ------
+    SolverParameterError
+        For an unknown parameter, a checkpoint that is not a name or path, a device torch does
+        not know.
+    """
+    accepted = ("checkpoint", "device", *defaults)
+    check_parameters(solver, params, accepted)
+    options = {"checkpoint": None, "device": "cpu", **defaults, **params}
+    if options["checkpoint"] is not None and not isinstance(options["checkpoint"], str | os.PathLike):
+        raise SolverParameterError(solver, "checkpoint", f"must be a path or a shipped name (got "
+                                   f"{options['checkpoint']!r})", checkpoints.available())
+    try:
+        options["device"] = str(torch.device(options["device"]))
+    except (RuntimeError, TypeError):
+        raise SolverParameterError(solver, "device", f"is not a torch device (got {options['device']!r})") from None
+    return options
+
+
 def _solve(instance: Instance, decoder, *, seed: int, stop: StoppingCriterion | None, checkpoint, device: str,
            solver: str) -> SolveResult:
     """Run ``decoder(search, model, batch) -> info`` on ``instance``; the best plan it found, or a fallback."""
@@ -193,16 +226,17 @@ def _solve(instance: Instance, decoder, *, seed: int, stop: StoppingCriterion | 
     with torch.no_grad():
         info.update(decoder(search, model, from_instances([instance], device)))
     if search.nodes is None:  # no rollout finished: the policy's action space lacks a plan, or the clock ran out
-        plan = get_solver("greedy")(instance, seed=seed, stop=None).plan
-        info["fallback"] = "greedy"
+        plan, used = fallback_plan(instance, seed=seed)
+        reason = "the time limit came before any rollout finished" if search.cut else (
+            "no rollout finished (a target the policy's actions cannot cover)")
+        info["fallback"] = Fallback("decoding", reason, used)
     else:
         plan = decode(instance, search.nodes.tolist())
     return SolveResult.of(instance, plan, solver=solver, runtime_s=search.elapsed_s, seed=seed,
                           timed_out=search.cut or search.past_deadline(), trace=search.trace, info=info)
 
 
-def solve_greedy(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None = None,
-                 checkpoint: str | Path | None = None, device: str = "cpu") -> SolveResult:
+def solve_greedy(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None = None, **params) -> SolveResult:
     """``drl-greedy``: one greedy rollout of the policy.
 
     Parameters
@@ -212,20 +246,18 @@ def solve_greedy(instance: Instance, *, seed: int = 0, stop: StoppingCriterion |
     seed
         Unused by the greedy decoding (kept for the solver protocol).
     stop
-        A time limit inside it cuts the rollout (the ``greedy`` solver's plan is then returned,
-        with status ``timeout``).
-    checkpoint
-        A checkpoint path or shipped name; ``None`` picks :func:`default_checkpoint`.
-    device
-        torch device.
+        A time limit inside it cuts the rollout (a fallback plan is then returned, with status
+        ``timeout``).
+    **params
+        ``checkpoint`` (a checkpoint path or shipped name; default :func:`default_checkpoint`)
+        and ``device`` (torch device, default ``"cpu"``); anything else is a
+        :class:`~coroute.solver.SolverParameterError`.
     """
-    return _solve(instance, _greedy, seed=seed, stop=stop, checkpoint=checkpoint, device=device,
-                  solver="drl-greedy")
+    options = _options("drl-greedy", params)
+    return _solve(instance, _greedy, seed=seed, stop=stop, solver="drl-greedy", **options)
 
 
-def solve_sample(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None = None,
-                 samples: int = DEFAULT_SAMPLES, checkpoint: str | Path | None = None,
-                 device: str = "cpu") -> SolveResult:
+def solve_sample(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None = None, **params) -> SolveResult:
     """``drl-sample``: the best of ``samples`` sampled rollouts (same seed, same plan).
 
     Parameters
@@ -239,23 +271,18 @@ def solve_sample(instance: Instance, *, seed: int = 0, stop: StoppingCriterion |
         by then are dropped) and, since the chunks are then sized to the time left, makes the
         plan depend on the machine's speed; other criteria are asked between chunks, counting
         rollouts.
-    samples
-        Number of rollouts (default 1024; the paper's widest setting: 10240).
-    checkpoint
-        A checkpoint path or shipped name; ``None`` picks :func:`default_checkpoint`.
-    device
-        torch device.
+    **params
+        ``samples`` (number of rollouts, default 1024; the paper's widest setting: 10240),
+        ``checkpoint`` (a checkpoint path or shipped name; default :func:`default_checkpoint`)
+        and ``device`` (torch device, default ``"cpu"``).
     """
-    samples = int(samples)
-    if samples < 1:
-        raise ValueError(f"drl-sample: samples must be >= 1 (got {samples})")
-    return _solve(instance, partial(_sample, samples=samples, seed=seed, device=device), seed=seed, stop=stop,
-                  checkpoint=checkpoint, device=device, solver="drl-sample")
+    options = _options("drl-sample", params, samples=DEFAULT_SAMPLES)
+    samples = check_number("drl-sample", "samples", options.pop("samples"), minimum=1, integer=True)
+    return _solve(instance, partial(_sample, samples=samples, seed=seed, device=options["device"]), seed=seed,
+                  stop=stop, solver="drl-sample", **options)
 
 
-def solve_aug(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None = None,
-              symmetries: int = len(SYMMETRIES), checkpoint: str | Path | None = None,
-              device: str = "cpu") -> SolveResult:
+def solve_aug(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | None = None, **params) -> SolveResult:
     """``drl-aug``: greedy rollouts from every (symmetry of the map, first action) pair; the best plan.
 
     Deterministic (no sampling). ``symmetries`` x (allowed first actions) rollouts, e.g. 8 x 20
@@ -270,15 +297,13 @@ def solve_aug(instance: Instance, *, seed: int = 0, stop: StoppingCriterion | No
     stop
         A time limit inside it stops the decoding (the rollouts not finished by then are
         dropped; the symmetries are tried in order, the identity first).
-    symmetries
-        How many of the 8 symmetries to use (1: multiple starts only).
-    checkpoint
-        A checkpoint path or shipped name; ``None`` picks :func:`default_checkpoint`.
-    device
-        torch device.
+    **params
+        ``symmetries`` (how many of the 8 symmetries to use, default 8; 1: multiple starts
+        only), ``checkpoint`` (a checkpoint path or shipped name; default
+        :func:`default_checkpoint`) and ``device`` (torch device, default ``"cpu"``).
     """
-    symmetries = int(symmetries)
-    if not 1 <= symmetries <= len(SYMMETRIES):
-        raise ValueError(f"drl-aug: symmetries must be in 1..{len(SYMMETRIES)} (got {symmetries})")
-    return _solve(instance, partial(_augmented, symmetries=symmetries), seed=seed, stop=stop, checkpoint=checkpoint,
-                  device=device, solver="drl-aug")
+    options = _options("drl-aug", params, symmetries=len(SYMMETRIES))
+    symmetries = check_number("drl-aug", "symmetries", options.pop("symmetries"), minimum=1,
+                              maximum=len(SYMMETRIES), integer=True)
+    return _solve(instance, partial(_augmented, symmetries=symmetries), seed=seed, stop=stop, solver="drl-aug",
+                  **options)

@@ -26,7 +26,7 @@ import json
 import math
 import sys
 import time
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import torch
@@ -137,8 +137,7 @@ class Trainer:
         random streams, the epoch, the warm-up average, the held-out set of the baseline test
         with its costs, and the log so far.
         """
-        heldout = None if self.heldout is None else {
-            f.name: getattr(self.heldout, f.name) for f in fields(self.heldout)}
+        heldout = None if self.heldout is None else self.heldout.to_fields()
         save({"format": TRAINING_FORMAT, "config": asdict(self.config),
               "policy": self.policy.state_dict(), "baseline": self.baseline.state_dict(),
               "optimizer": self.optimizer.state_dict(), "scheduler": self.scheduler.state_dict(),
