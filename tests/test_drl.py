@@ -5,19 +5,20 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+import time
 
 import pytest
 
 torch = pytest.importorskip("torch")
 
 from hypothesis import HealthCheck, given, settings  # noqa: E402
-from strategies import instances, random_instance  # noqa: E402
+from strategies import instances, live_instances, random_instance  # noqa: E402
 
 from coroute import InstanceError, evaluate  # noqa: E402
 from coroute.generate import field, paper, rarp, uniform  # noqa: E402
 from coroute_solvers.drl import env, solve_greedy, solve_sample  # noqa: E402
 from coroute_solvers.drl.batch import from_instances, paper_batch, to_instances  # noqa: E402
-from coroute_solvers.drl.checkpoint import export, load_policy, load_training, save_training  # noqa: E402
+from coroute_solvers.drl.checkpoint import export, load_policy  # noqa: E402
 from coroute_solvers.drl.model import AttentionModel, ModelConfig  # noqa: E402
 from coroute_solvers.drl.rollout import decode, random_policy, rollout, run  # noqa: E402
 from coroute_solvers.drl.train import TrainConfig, Trainer  # noqa: E402
@@ -151,7 +152,7 @@ def test_paper_batch_matches_its_coroute_instances():
     again = from_instances(insts)
     for name in ("fly", "drive", "features", "hop_dist"):
         assert torch.allclose(getattr(batch, name), getattr(again, name), rtol=1e-12), name
-    for name in ("cover", "target", "depot", "serve_node", "serve_rnp", "hop_ok"):
+    for name in ("cover", "target", "start", "serve_node", "serve_rnp", "hop_ok"):
         assert torch.equal(getattr(batch, name), getattr(again, name)), name
     assert all(len(i.aoi_indices) == 15 and len(i.rnp_indices) == 5 for i in insts)
 
@@ -219,10 +220,10 @@ def test_checkpoint_resume_repeats_the_run(tmp_path):
     straight = Trainer.new(_config(epochs=2))
     validation = straight.validation_set()
     straight.run_epoch(validation)
-    save_training(straight, tmp_path / "one.pt")
+    straight.save(tmp_path / "one.pt")
     straight.run_epoch(validation)
 
-    resumed = load_training(tmp_path / "one.pt")
+    resumed = Trainer.load(tmp_path / "one.pt")
     assert resumed.epoch == 1
     resumed.run_epoch(resumed.validation_set())
     for (k, a), b in zip(straight.policy.state_dict().items(), resumed.policy.state_dict().values(), strict=True):
@@ -240,6 +241,9 @@ def tiny_checkpoint(tmp_path_factory):
     path = tmp_path_factory.mktemp("drl") / "tiny.pt"
     export(trainer, path, note={"machine": "test"})
     return path
+
+
+tiny_checkpoint_path = tiny_checkpoint  # the same fixture, for hypothesis tests (which refuse function-scoped ones)
 
 
 def test_exported_checkpoint_loads_to_the_same_policy(tiny_checkpoint):
@@ -270,9 +274,26 @@ def test_sampling_trace_improves_to_the_objective(tiny_checkpoint):
     assert objectives[-1] == pytest.approx(result.objective_s, rel=1e-6)
 
 
+@pytest.mark.parametrize(("solver", "params", "parameter"), [
+    ("drl-sample", {"samples": 0}, "samples"),
+    ("drl-sample", {"samples": "many"}, "samples"),
+    ("drl-sample", {"samples": 2.5}, "samples"),
+    ("drl-aug", {"symmetries": 9}, "symmetries"),
+    ("drl-greedy", {"device": "toaster"}, "device"),
+    ("drl-greedy", {"checkpoint": 3}, "checkpoint"),
+    ("drl-greedy", {"samples": 10}, "samples"),  # a parameter of drl-sample only
+    ("drl-aug", {"colour": "red"}, "colour"),
+])
+def test_solver_bad_parameters_are_named(solver, params, parameter, tiny_checkpoint):
+    from coroute import SolverParameterError
+    from coroute.solver import get_solver
+
+    with pytest.raises(SolverParameterError) as err:
+        get_solver(solver)(paper("U15G5", 0), **{"checkpoint": tiny_checkpoint, **params})
+    assert err.value.solver == solver and err.value.parameter == parameter
+
+
 def test_solver_bad_input(tiny_checkpoint):
-    with pytest.raises(ValueError, match="samples"):
-        solve_sample(paper("U15G5", 0), checkpoint=tiny_checkpoint, samples=0)
     with pytest.raises(FileNotFoundError, match="not found"):
         solve_greedy(paper("U15G5", 0), checkpoint="no-such-checkpoint")
 
@@ -289,3 +310,213 @@ def test_shipped_checkpoint_solves_paper_instance():
 def test_importing_coroute_does_not_import_torch():
     code = "import sys, coroute, coroute.solver, coroute.generate; sys.exit('torch' in sys.modules)"
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
+
+
+# ---------------------------------------------------------------------------- batches, decoding beyond the paper
+def test_paper_batch_subsets_convert_back_to_instances():
+    batch = paper_batch("U15G5", 6, torch.Generator().manual_seed(8))
+    whole = to_instances(batch)
+    assert [i.xy.tolist() for i in to_instances(batch.select(slice(2, 4)))] == [i.xy.tolist() for i in whole[2:4]]
+    assert [i.xy.tolist() for i in to_instances(batch.to("cpu"))] == [i.xy.tolist() for i in whole]
+    with pytest.raises(ValueError, match="paper_batch"):
+        to_instances(from_instances(whole))
+
+
+def test_repeat_of_one_instance_is_a_view_with_the_same_rollouts():
+    batch = from_instances([paper("U15G5", 4)])
+    view, copy = batch.repeat(5), from_instances([paper("U15G5", 4)] * 5)
+    assert view.fly.data_ptr() == batch.fly.data_ptr()
+    a, b = (run(rows, random_policy(torch.Generator().manual_seed(0)), greedy=False,
+                generator=torch.Generator().manual_seed(1)) for rows in (view, copy))
+    assert torch.equal(a.nodes, b.nodes) and torch.equal(a.time, b.time)
+
+
+def test_symmetries_change_only_the_policy_input():
+    from coroute_solvers.drl.augment import SYMMETRIES, symmetric
+
+    batch = paper_batch("U15G5", 3, torch.Generator().manual_seed(2))
+    xy = batch.features[..., :2]
+    distances = torch.cdist(xy, xy)
+    seen = set()
+    for k in range(len(SYMMETRIES)):
+        view = symmetric(batch, k)
+        assert torch.equal(view.fly, batch.fly) and torch.equal(view.features[..., 2], batch.features[..., 2])
+        moved = view.features[..., :2]
+        assert torch.allclose(moved.min(dim=1).values, torch.zeros(3, 2))  # measured from the lower-left corner
+        assert torch.allclose(torch.cdist(moved, moved), distances, atol=1e-5)  # an isometry
+        seen.add(tuple(moved[0].flatten().round(decimals=4).tolist()))
+    assert len(seen) == 8 and torch.equal(symmetric(batch, 0).features, batch.features)
+
+
+def test_imposed_first_actions_are_taken():
+    from coroute_solvers.drl.augment import first_actions
+
+    batch = from_instances([paper("U15G5", 5)])
+    starts = first_actions(batch)
+    result = run(batch.repeat(len(starts)), random_policy(torch.Generator().manual_seed(0)), greedy=True, first=starts)
+    assert torch.equal(result.nodes[:, 0], starts) and not result.failed.any()
+    with pytest.raises(ValueError, match="not allowed"):
+        run(batch, random_policy(), greedy=True, first=torch.tensor([batch.start.item()]))  # landing where it is
+
+
+@pytest.mark.parametrize("instance", [paper("U15G5", 3), field(1), random_instance(5, hover=True)],
+                         ids=lambda i: i.name)
+def test_aug_is_deterministic_and_never_worse_than_greedy(instance, tiny_checkpoint):
+    from coroute_solvers.drl import solve_aug
+
+    aug = solve_aug(instance, checkpoint=tiny_checkpoint)
+    assert aug.feasible and not aug.evaluation.uncovered and aug.status == "feasible"
+    assert aug.info["rollouts"] == aug.info["symmetries"] * aug.info["starts"] and aug.info["symmetries"] == 8
+    # The identity with the greedy first action is the greedy rollout itself.
+    assert aug.objective_s <= solve_greedy(instance, checkpoint=tiny_checkpoint).objective_s * (1 + 1e-9)
+    assert solve_aug(instance, checkpoint=tiny_checkpoint).plan == aug.plan
+    assert solve_aug(instance, checkpoint=tiny_checkpoint, symmetries=1).info["rollouts"] == aug.info["starts"]
+    with pytest.raises(ValueError, match="symmetries"):
+        solve_aug(instance, checkpoint=tiny_checkpoint, symmetries=9)
+
+
+class _FakeClock:
+    """A perf_counter that advances ``tick`` seconds at every reading: time limits without waiting on luck."""
+
+    def __init__(self, tick):
+        self.now, self.tick, self.readings = 0.0, tick, 0
+
+    def __call__(self):
+        self.now += self.tick
+        self.readings += 1
+        return self.now
+
+
+@pytest.mark.parametrize("solver", ["drl-greedy", "drl-sample", "drl-aug"])
+def test_time_limit_cuts_the_decoding(solver, tiny_checkpoint, monkeypatch):
+    from coroute.solver import TimeLimit, get_solver
+    from coroute_solvers.drl import solve as module
+
+    instance = paper("U15G5", 6)
+    params = {"samples": 10**6} if solver == "drl-sample" else {}
+    clock = _FakeClock(0.05)
+    monkeypatch.setattr(module.time, "perf_counter", clock)
+    # 0.3 fake seconds: 6 readings of the clock, fewer than one episode's 20 steps at least.
+    result = get_solver(solver)(instance, stop=TimeLimit(0.3), checkpoint=tiny_checkpoint, **params)
+    assert result.status == "timeout" and result.feasible and not result.evaluation.uncovered
+    assert result.runtime_s < 0.3 + 0.5  # stopped within 10 readings of the clock after the limit
+    if solver == "drl-sample":
+        assert result.info["samples"] < 10**6
+
+
+def test_sampling_stops_at_a_real_time_limit(tiny_checkpoint):
+    """A large instance, where one chunk of 1024 rollouts takes longer than the limit (tens of seconds)."""
+    from coroute.solver import TimeLimit
+
+    instance = paper("U45G15", 0)
+    started = time.perf_counter()
+    result = solve_sample(instance, checkpoint=tiny_checkpoint, samples=10**6, stop=TimeLimit(0.5))
+    assert result.status == "timeout" and result.feasible and 0 < result.info["samples"] < 10**6
+    assert time.perf_counter() - started < 0.5 + 4.0  # generous (the rule: within max(1 s, 5 %)); was 30 s and more
+
+
+def test_serialising_a_policy_does_not_import_training():
+    code = ("import sys, coroute_solvers.drl.checkpoint, coroute_solvers.drl; "
+            "sys.exit('coroute_solvers.drl.train' in sys.modules)")
+    assert subprocess.run([sys.executable, "-c", code], timeout=120).returncode == 0
+
+
+def test_decoder_reads_shared_keys_as_it_reads_copies():
+    """Rollouts of one instance (keys expanded, matrix products) score as copies of it (broadcast sums)."""
+    model = AttentionModel(ModelConfig(**TINY))
+    batch = from_instances([paper("U15G5", 9)])
+    with torch.no_grad():
+        shared = model.encode(batch.features, batch.n_rnp).repeat(4)
+        copied = model.encode(batch.repeat(4).features.contiguous(), batch.n_rnp)
+        state = env.reset(batch.repeat(4))
+        mask = env.action_mask(batch.repeat(4), state)
+        energy = env.energy_left(batch.repeat(4), state)
+        a = model.log_probs(shared, state.current, energy, mask)
+        b = model.log_probs(copied, state.current, energy, mask)
+    assert shared.glimpse_key.stride(0) == 0 and copied.glimpse_key.stride(0) != 0
+    assert torch.allclose(a, b, atol=1e-5) and torch.equal(torch.isinf(a), ~mask)
+
+
+# ---------------------------------------------------------------------------- live start
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(live_instances())
+def test_environment_time_equals_evaluator_from_a_live_start(instance):
+    """Start RNP away from the depot, any charge, some targets served: the environment still times as the evaluator."""
+    _agree(instance, samples=3)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(live_instances())
+def test_solvers_plan_from_a_live_start(tiny_checkpoint_path, instance):
+    from coroute_solvers.drl import solve_aug
+
+    for result in (solve_greedy(instance, checkpoint=tiny_checkpoint_path),
+                   solve_sample(instance, checkpoint=tiny_checkpoint_path, samples=8, seed=1),
+                   solve_aug(instance, checkpoint=tiny_checkpoint_path, symmetries=2)):
+        assert result.feasible and not result.evaluation.uncovered, (result.solver, result.evaluation.violations)
+        if result.plan.sorties:
+            assert result.plan.sorties[0].start == instance.start
+
+
+def test_live_start_hand_checked():
+    """Vehicles at R1 with half a battery, A0 already served: one sortie R1 -> A1 -> R1, the recharge refills all."""
+    from coroute import UAV, UGV, Agents, Instance, Node, Recharge, Road
+
+    nodes = (Node("R0", "rnp", 0, 0), Node("R1", "rnp", 100, 0), Node("A0", "aoi", 0, 50), Node("A1", "aoi", 100, 30))
+    uav = UAV(speed_mps=10, battery_j=10_000, power_w=100)
+    inst = Instance(nodes, (Road("R0", "R1"),), "R0", uav, UGV(5.0), Recharge(fixed_s=2, rate_w=50),
+                    rnp_targets=False, agents=Agents("R1", "R1", uav_energy_j=5_000), served=("A0",))
+    batch = from_instances([inst])
+    assert batch.start.tolist() == [1] and batch.target.tolist() == [[False, False, False, True]]
+    state = env.reset(batch)
+    state, _ = env.step(batch, state, torch.tensor([3]))  # fly to A1: all pending targets covered
+    assert state.done.all() and int(state.start[0]) == 1
+    fly = 2 * 30 / 10
+    assert float(state.time[0]) == pytest.approx(fly + 2 + (100 * fly + 5_000) / 50)
+    assert float(state.time[0]) == pytest.approx(evaluate(inst, decode(inst, [3, 1])).mission_time_s)
+
+
+def test_mask_shortcut_without_waiting_energy_is_exact():
+    """Paper batches (P_wait = 0): the nearest-RNP test gives the [B, M, R] test's answer in every state."""
+    from coroute_solvers.drl.env import _closable_after, _landing
+
+    batch = paper_batch("U15G5", 32, torch.Generator().manual_seed(6))
+    assert batch.waits_free and not from_instances([random_instance(3, hover=True)]).waits_free
+    g = torch.Generator().manual_seed(2)
+    state, checked = env.reset(batch), 0
+    while not state.done.all():
+        drive = _landing(batch, state)[1]
+        assert torch.equal(_closable_after(batch, state, drive, True), _closable_after(batch, state, drive, False))
+        mask = env.action_mask(batch, state)
+        logp = random_policy(g)(batch, state, mask | state.done.unsqueeze(1))
+        state, _ = env.step(batch, state, torch.multinomial(logp.exp(), 1, generator=g).squeeze(1))
+        checked += 1
+    assert checked > 15
+
+
+def test_bfloat16_encoder_approximates_float32():
+    """The bfloat16 encoder (a speed option) computes the same policy up to bfloat16 rounding."""
+    model = AttentionModel(ModelConfig(**TINY))
+    batch = paper_batch("U15G5", 8, torch.Generator().manual_seed(3))
+    state = env.reset(batch)
+    mask = env.action_mask(batch, state)
+    with torch.no_grad():
+        exact = model.log_probs(model.encode(batch.features, batch.n_rnp), state.current,
+                                env.energy_left(batch, state), mask)
+        model.accelerate(bfloat16=True)
+        rounded = model.log_probs(model.encode(batch.features, batch.n_rnp), state.current,
+                                  env.energy_left(batch, state), mask)
+    assert rounded.dtype == torch.float32
+    assert torch.allclose(rounded.exp(), exact.exp(), atol=0.02) and torch.equal(torch.isinf(rounded), ~mask)
+
+
+def test_a_run_from_a_trained_policy_skips_the_warm_up(tmp_path, tiny_checkpoint):
+    from coroute_solvers.drl.train import main
+
+    out = tmp_path / "init"
+    assert main(["--size", "U5G3", "--epochs", "1", "--epoch-size", "32", "--batch-size", "32", "--val-size", "32",
+                 "--heldout-size", "32", "--embed-dim", "16", "--layers", "1", "--heads", "2", "--ff-dim", "32",
+                 "--init", str(tiny_checkpoint), "--no-progress", "--out", str(out)]) == 0
+    trainer = Trainer.load(out / "last.pt")
+    assert not trainer.config.warmup and trainer.ema is None  # the baseline was the starting policy's rollout
+    assert Trainer.new(_config()).config.warmup
