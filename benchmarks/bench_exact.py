@@ -95,6 +95,13 @@ def record_best_known(size: str, rows: list[dict], plans: dict) -> Path:
             new["lower_bound_s"] = max(new["lower_bound_s"], old.get("lower_bound_s") or 0)
         if _better_entry(new, old):
             entries[name] = new
+        elif (new["lower_bound_s"] or 0) > (old.get("lower_bound_s") or 0) * (1 + 1e-12):
+            # A worse plan but a stronger bound: keep the recorded plan, raise its bound.
+            entries[name] = {**old, "lower_bound_s": new["lower_bound_s"], "bound_by": "exact",
+                             "bound_version": SOLVER_VERSION, "bound_time_limit_s": row["time_limit_s"],
+                             "bound_date": row["date"],
+                             "status": "optimal" if new["lower_bound_s"] >= old["mission_time_s"] * (1 - 1e-6)
+                             else "timeout"}
     data = {
         "family": "paper", "size": size,
         "about": ("Best-known plans of coroute.generate.paper(size, seed); instance name -> mission time, proven "

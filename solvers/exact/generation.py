@@ -99,7 +99,10 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
         return deadline is not None and time.perf_counter() >= deadline
 
     while not past():
-        value, x, duals = rmp.solve()
+        solved = rmp.solve(deadline)
+        if solved is None:
+            break  # the deadline stopped the LP: the bound so far (the in point's) stands
+        value, x, duals = solved
         out.iterations += 1
         out.lp = value
         gap = stab.gap(value)

@@ -16,6 +16,7 @@ duals, plus the duals of the cuts with only the end in ``S``).
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 from scipy.sparse import csc_matrix
@@ -157,11 +158,16 @@ class LabelMaster:
         self.rhs = np.concatenate([self.rhs, np.ones(len(new))])
         return len(new)
 
-    def solve(self) -> tuple[float, np.ndarray, np.ndarray]:
-        """Solve the LP: ``(value, sortie values, row duals)``."""
+    def solve(self, deadline: float | None = None) -> tuple[float, np.ndarray, np.ndarray] | None:
+        """Solve the LP: ``(value, sortie values, row duals)``, or None when ``deadline`` (a
+        ``time.perf_counter()`` value) stopped it first."""
         import highspy
 
+        left = math.inf if deadline is None else max(0.0, deadline - time.perf_counter())
+        self.h.setOptionValue("time_limit", left)
         self.h.run()
+        if self.h.getModelStatus() == highspy.HighsModelStatus.kTimeLimit:
+            return None
         if self.h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
             status = self.h.modelStatusToString(self.h.getModelStatus())
             raise RuntimeError(f"exact: the restricted master LP ended {status}")
