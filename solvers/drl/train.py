@@ -4,15 +4,16 @@
   drawn on the fly from a family (:class:`InstanceSource`); the cost is the environment's
   mission time in seconds.
 - Baseline: during the first epoch an exponential moving average of the batch mean cost
-  (``beta`` = 0.8, the warm-up); afterwards the greedy rollout of a frozen copy of the
-  policy. At each epoch's end the policy's greedy costs on a held-out set are compared with
-  the frozen copy's by a one-sided paired t-test; the copy is replaced only when the policy
-  is better at ``alpha`` = 0.05 (and the held-out set is then drawn anew).
+  (``beta`` = 0.8, the warm-up; skipped by a run that starts from a trained policy); afterwards
+  the greedy rollout of a frozen copy of the policy. At each epoch's end the policy's greedy
+  costs on a held-out set are compared with the frozen copy's by a one-sided paired t-test;
+  the copy is replaced only when the policy is better at ``alpha`` = 0.05 (and the held-out
+  set is then drawn anew).
 - Adam (lr 1e-4), the rate multiplied by 0.995 after every epoch, gradients clipped to a
   norm of 1.
 - Every epoch: the mean greedy cost on a fixed validation set is logged (JSON lines), and
-  a checkpoint written (``last.pt`` and ``epoch-<k>.pt``), from which ``--resume`` goes on
-  exactly where it stopped.
+  a training checkpoint written (``last.pt`` and ``epoch-<k>.pt``, :meth:`Trainer.save`), from
+  which ``--resume`` goes on exactly where it stopped.
 
 With the same seed, the same configuration and one CPU thread, a run repeats exactly.
 """
@@ -25,14 +26,14 @@ import json
 import math
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import torch
 from scipy import stats
 
 from .batch import Batch, from_instances, paper_batch
-from .checkpoint import export, load_training, save_training
+from .checkpoint import TRAINING_FORMAT, export, load_policy, save
 from .model import AttentionModel, ModelConfig
 from .rollout import rollout
 
@@ -79,11 +80,18 @@ class TrainConfig:
     lr: float = 1e-4
     lr_decay: float = 0.995
     max_grad_norm: float = 1.0
+    #: The first epoch's baseline is a moving average of the batch cost (for a policy that starts
+    #: untrained); off, the greedy rollout of the starting policy is the baseline from the first
+    #: step (for a run that starts from a trained policy: ``--init``).
+    warmup: bool = True
     warmup_beta: float = 0.8
     alpha: float = 0.05
     seed: int = 0
     device: str = "cpu"
     threads: int = 1
+    #: How the policy runs (see ``AttentionModel.accelerate``): the same function up to rounding.
+    bfloat16: bool = False
+    compile: bool = False
     model: dict = field(default_factory=lambda: ModelConfig().to_dict())
 
 
@@ -113,12 +121,57 @@ class Trainer:
     def new(cls, config: TrainConfig) -> Trainer:
         torch.manual_seed(config.seed)
         policy = AttentionModel(ModelConfig(**config.model)).to(config.device)
+        policy.accelerate(compile=config.compile, bfloat16=config.bfloat16)
         optimizer = torch.optim.Adam(policy.parameters(), lr=config.lr)
         scheduler = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda epoch: config.lr_decay**epoch)
         # Instances are drawn on the CPU (same batches on every device); actions on the device.
         return cls(config, policy, copy.deepcopy(policy), optimizer, scheduler,
                    torch.Generator().manual_seed(config.seed), torch.Generator().manual_seed(config.seed + 2),
                    torch.Generator(device=config.device).manual_seed(config.seed + 3))
+
+    # ------------------------------------------------------------------ checkpoints
+    def save(self, path) -> None:
+        """Write the whole state to ``path`` (atomically), from which :meth:`load` goes on exactly.
+
+        Configuration, policy and baseline weights, optimiser and learning-rate schedule, the
+        random streams, the epoch, the warm-up average, the held-out set of the baseline test
+        with its costs, and the log so far.
+        """
+        heldout = None if self.heldout is None else self.heldout.to_fields()
+        save({"format": TRAINING_FORMAT, "config": asdict(self.config),
+              "policy": self.policy.state_dict(), "baseline": self.baseline.state_dict(),
+              "optimizer": self.optimizer.state_dict(), "scheduler": self.scheduler.state_dict(),
+              "generator": self.generator.get_state(), "heldout_generator": self.heldout_generator.get_state(),
+              "sampler": self.sampler.get_state(), "epoch": self.epoch, "ema": self.ema, "heldout": heldout,
+              "heldout_cost": self.heldout_cost, "history": self.history}, path)
+
+    @classmethod
+    def load(cls, path, device=None) -> Trainer:
+        """The trainer saved at ``path`` by :meth:`save` (on ``device``, default: as saved)."""
+        state = torch.load(path, map_location="cpu", weights_only=False)
+        if not isinstance(state, dict) or state.get("format") != TRAINING_FORMAT:
+            raise ValueError(f"{path}: not a coroute DRL training checkpoint")
+        config = TrainConfig(**state["config"])
+        if device is not None:
+            config.device = device
+        trainer = cls.new(config)
+        trainer.policy.load_state_dict(state["policy"])
+        trainer.baseline.load_state_dict(state["baseline"])
+        trainer.optimizer.load_state_dict(state["optimizer"])
+        trainer.scheduler.load_state_dict(state["scheduler"])
+        trainer.generator.set_state(state["generator"])
+        trainer.heldout_generator.set_state(state["heldout_generator"])
+        if "sampler" in state:  # checkpoints written before the sampler had its own stream used the data stream
+            trainer.sampler.set_state(state["sampler"])
+        else:
+            trainer.sampler = trainer.generator
+        trainer.epoch = state["epoch"]
+        trainer.ema = state["ema"]
+        if state["heldout"] is not None:
+            trainer.heldout = Batch.from_fields(state["heldout"]).to(config.device)
+            trainer.heldout_cost = state["heldout_cost"].to(config.device)
+        trainer.history = list(state["history"])
+        return trainer
 
     def validation_set(self) -> Batch:
         """The fixed validation instances (seed + 1), the same for every epoch and every resume."""
@@ -127,7 +180,7 @@ class Trainer:
 
     # ------------------------------------------------------------------ the steps
     def _baseline_cost(self, batch: Batch, cost: torch.Tensor) -> torch.Tensor:
-        if self.epoch == 0:  # warm-up: exponential moving average of the batch mean
+        if self.epoch == 0 and self.config.warmup:  # exponential moving average of the batch mean
             mean = float(cost.mean())
             beta = self.config.warmup_beta
             self.ema = mean if self.ema is None else beta * self.ema + (1 - beta) * mean
@@ -210,6 +263,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("--seed", type=int, default=d.seed)
     parser.add_argument("--device", default=None, help="torch device (default: cpu)")
     parser.add_argument("--threads", type=int, default=d.threads, help="CPU threads for torch (default: 1)")
+    parser.add_argument("--bfloat16", action=argparse.BooleanOptionalAction, default=None,
+                        help="run the encoder's matrix products in bfloat16 (fast on CPUs with AMX; default: off, "
+                             "with --resume: as the run was)")
+    parser.add_argument("--compile", action=argparse.BooleanOptionalAction, default=None,
+                        help="compile the decoder step (torch.compile; default: off, with --resume: as the run was)")
     parser.add_argument("--embed-dim", type=int, default=ModelConfig.embed_dim)
     parser.add_argument("--layers", type=int, default=ModelConfig.n_layers)
     parser.add_argument("--heads", type=int, default=ModelConfig.n_heads)
@@ -219,7 +277,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("--out", default="runs/drl", help="directory for checkpoints and the log (default: runs/drl)")
     parser.add_argument("--resume", default=None, help="a training checkpoint (.pt) to go on from")
     parser.add_argument("--init", default=None,
-                        help="start a new run from the policy of this checkpoint (e.g. a smaller size's)")
+                        help="start a new run from the policy of this checkpoint (e.g. a smaller size's); "
+                             "its greedy rollout is the baseline from the first step (no warm-up)")
+    parser.add_argument("--warmup", action=argparse.BooleanOptionalAction, default=None,
+                        help="first epoch's baseline: a moving average of the cost (default: on, off with --init)")
     parser.add_argument("--export", default=None,
                         help="also write the final policy as a small inference checkpoint here")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -250,7 +311,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     if args.resume:
-        trainer = load_training(args.resume, device=args.device)
+        trainer = Trainer.load(args.resume, device=args.device)
         trainer.config.epochs = args.epochs
         if args.lr is not None and args.lr != trainer.config.lr:
             trainer.config.lr = args.lr
@@ -267,17 +328,21 @@ def run(args: argparse.Namespace) -> int:
             batch_size=args.batch_size, val_size=args.val_size, heldout_size=args.heldout_size,
             lr=d.lr if args.lr is None else args.lr,
             lr_decay=args.lr_decay, seed=args.seed, device=device, threads=args.threads,
+            warmup=not args.init if args.warmup is None else args.warmup,
             model=ModelConfig(args.embed_dim, args.layers, args.heads, args.ff_dim,
                               start_context=args.start_context).to_dict(),
         )
         trainer = Trainer.new(config)
         if args.init:
-            from .checkpoint import load_policy
-
             initial, _ = load_policy(args.init, device)
             # Non-strict: a policy without the optional start context keeps its zero projection.
             trainer.policy.load_state_dict(initial.state_dict(), strict=not config.model["start_context"])
             trainer.baseline.load_state_dict(trainer.policy.state_dict())
+    for option in ("bfloat16", "compile"):
+        if getattr(args, option) is not None:
+            setattr(trainer.config, option, getattr(args, option))
+    for model in (trainer.policy, trainer.baseline):
+        model.accelerate(compile=trainer.config.compile, bfloat16=trainer.config.bfloat16)
     torch.set_num_threads(trainer.config.threads)
     validation = trainer.validation_set()
     log = out / "log.jsonl"
@@ -287,8 +352,8 @@ def run(args: argparse.Namespace) -> int:
         close()
         with log.open("a", encoding="utf-8") as f:
             f.write(json.dumps(record) + "\n")
-        save_training(trainer, out / "last.pt")
-        save_training(trainer, out / f"epoch-{trainer.epoch}.pt")
+        trainer.save(out / "last.pt")
+        trainer.save(out / f"epoch-{trainer.epoch}.pt")
         print(f"epoch {record['epoch'] + 1}: val {record['val_cost_min']:.2f} min, "
               f"{record['instances_per_s']:.0f} instances/s, baseline "
               f"{'replaced' if record['baseline_replaced'] else 'kept'} (p={record['p_value']:.3g})", file=sys.stderr)
