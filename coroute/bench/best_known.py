@@ -288,7 +288,7 @@ def record_bound(state: str | os.PathLike, name: str, bound_s: float, provider: 
     if folder is None:
         raise ValueError(f"{str(state)!r} is not under an 'instances' folder: give the best-known folder")
     target = best_known_file(state, folder)
-    doc = (yaml.safe_load(target.read_text(encoding="utf-8")) or {}) if target.exists() else {}
+    doc = (_read_yaml(target) or {}) if target.exists() else {}
     if not isinstance(doc.get("instances"), dict):
         doc = {"instances": _entries_of(doc)}
     entries = doc["instances"]
