@@ -17,6 +17,7 @@ from .solver import (
     AnyOf,
     IterationLimit,
     NoImprovement,
+    SolverParameterError,
     TimeLimit,
     UnknownSolverError,
     available_solvers,
@@ -252,6 +253,12 @@ def build_parser() -> argparse.ArgumentParser:
     from .sim.cli import register as register_simulate
 
     register_simulate(sub, params_from=_params, user_error=UserError)
+    from .replan.cli import register as register_replan
+
+    register_replan(sub, params_from=_params, user_error=UserError, print_json=_print_json)
+    from .mission.cli import register as register_mission
+
+    register_mission(sub, params_from=_params, user_error=UserError)
     _register_plugin_commands(sub)
     return parser
 
@@ -294,7 +301,7 @@ def main(argv: list[str] | None = None) -> int:
     run = plugin or (lambda: (args := build_parser().parse_args(argv)).func(args))
     try:
         return run()
-    except (UserError, MissionFileError, InstanceError, UnknownSolverError) as exc:
+    except (UserError, MissionFileError, InstanceError, UnknownSolverError, SolverParameterError) as exc:
         print(f"coroute: error: {exc}", file=sys.stderr)
     except FileNotFoundError as exc:
         print(f"coroute: error: no such file: {exc.filename}" if exc.filename else f"coroute: error: {exc}",
