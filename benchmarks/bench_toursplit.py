@@ -14,7 +14,7 @@ Commands (run from the repository root; the machine's cores are shared, so ``nic
     # the anytime curve on U45G15 (mean gap vs time), written to docs/anytime_U45G15.png
     nice -n 10 python benchmarks/bench_toursplit.py --anytime U45G15 --first 10 --budget 20.48
 
-``--stop`` is ``default`` (:data:`coroute_solvers.toursplit.DEFAULT_STOP`), ``iters:N``,
+``--stop`` is ``default`` (:func:`coroute_solvers.toursplit.default_stop` of each instance), ``iters:N``,
 ``time:S`` or ``fifth-drl`` (a time limit of one fifth of the paper's DRL(10240) runtime
 for the suite, Tables I-II: 2.44, 4.60, 6.38, 8.12, 10.10 s on an RTX 4090). Instance ``k``
 of a suite is ``instances/paper/<suite>/<suite>-kkkk.yaml`` (the generator's seed ``k``
@@ -57,12 +57,11 @@ TOLERANCE = 1e-6
 
 
 def make_stop(spec: str, suite: str):
-    """The stopping criterion named by ``spec`` (see the module docstring)."""
+    """The stopping criterion named by ``spec`` (see the module docstring; ``None``: the solver's default)."""
     from coroute.solver import IterationLimit, TimeLimit
-    from coroute_solvers.toursplit import DEFAULT_STOP
 
     if spec == "default":
-        return DEFAULT_STOP
+        return None
     if spec == "fifth-drl":
         return TimeLimit(PAPER_DRL_S[suite] / 5)
     kind, _, value = spec.partition(":")

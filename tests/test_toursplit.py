@@ -20,7 +20,7 @@ from coroute.evaluate import quick_mission_time
 from coroute.generate import paper
 from coroute.solver import AnyOf, IterationLimit, NoImprovement, TimeLimit
 from coroute_solvers.greedy import solve as greedy
-from coroute_solvers.toursplit import DEFAULT_STOP, solve
+from coroute_solvers.toursplit import default_stop, solve
 from coroute_solvers.toursplit.data import INF, SplitData
 from coroute_solvers.toursplit.polish import polish
 from coroute_solvers.toursplit.split import first_difference, rows_of, sorties_of, split, split_table_of, tour_cost
@@ -199,28 +199,48 @@ def test_at_least_as_good_as_greedy(seed):
 
 
 @pytest.mark.parametrize("k", range(6))
-def test_reaches_the_brute_force_optimum_on_tiny_instances(k):
+def test_the_default_stop_reaches_the_brute_force_optimum_on_tiny_instances(k):
     inst = random_instance(40 + k, n_aoi=3, n_rnp=3, n_road=1, side=600.0)
     expected, _ = brute_force(inst)
-    result = solve(inst, seed=0, stop=IterationLimit(200))
+    result = solve(inst, seed=0)
     assert_feasible(inst, result)
     assert result.objective_s >= expected * (1 - 1e-9)
     assert result.objective_s == pytest.approx(expected, rel=1e-6)
+
+
+def test_a_later_stop_never_ends_worse():
+    # The anytime property through solve() with its defaults (the granular split, restarts,
+    # crossovers): checkpoints of one seeded run are the longer run's best plans so far.
+    inst = paper("U30G10", 2)
+    checkpoints = (300, 1500, 4500)
+    results = [solve(inst, seed=4, stop=IterationLimit(n), restart_after=400) for n in checkpoints]
+    objectives = [r.objective_s for r in results]
+    assert objectives == sorted(objectives, reverse=True) and objectives[0] > objectives[-1]
+    longest = [(p.iteration, p.objective_s) for p in results[-1].trace]
+    for n, result in zip(checkpoints, results, strict=True):
+        assert_feasible(inst, result)
+        assert [(p.iteration, p.objective_s) for p in result.trace] == [p for p in longest if p[0] < n]
 
 
 def test_stops_on_no_improvement_and_on_time():
     inst = paper("U15G5", 0)
     quiet = solve(inst, seed=0, stop=NoImprovement(50))
     total = quiet.info["iterations"]
-    # The last improvement of the search (a final polish point, if any, sits at ``total``).
-    last = max([p.iteration for p in quiet.trace if p.iteration < total], default=0)
-    assert total - last == 50
+    # The trace holds the plans finished along the way: the last one 50 or more iterations before the end.
+    assert total >= 50 and quiet.trace and quiet.trace[-1].iteration <= total - 50
     timed = solve(inst, seed=0, stop=AnyOf(TimeLimit(0.05), IterationLimit(10**9)))
     assert timed.status == Status.TIMEOUT and timed.feasible
 
 
-def test_default_stop_is_iteration_based():
-    assert DEFAULT_STOP(type("P", (), {"iterations": 0, "elapsed_s": 1e9, "since_improvement": 0})()) is False
+def test_default_stop_is_iteration_based_and_grows_with_the_mission():
+    def stops(instance, iterations, since_improvement):
+        progress = type("P", (), {"iterations": iterations, "elapsed_s": 1e9, "since_improvement": since_improvement})
+        return default_stop(instance)(progress())
+
+    small, large = paper("U15G5", 0), paper("U300G28", 0)
+    assert not stops(small, 0, 0) and not stops(large, 0, 0)  # no clock in it
+    assert stops(small, 20_000, 10_000) and not stops(large, 20_000, 10_000)
+    assert stops(large, 100_000, 327 * 250) and stops(large, 327 * 2500, 0)
 
 
 def test_initial_plan_seeds_the_search():
@@ -285,7 +305,7 @@ def test_registered_under_its_name():
 
 def test_compiled_kernels_agree_with_plain_python():
     # numba is a speed dependency only: the kernels' Python source gives the same answers.
-    from coroute_solvers.toursplit import recreate
+    from coroute_solvers.toursplit import crossover, granular, localsearch, moves
     from coroute_solvers.toursplit import split as split_module
 
     if not hasattr(split_module.split_table, "py_func"):
@@ -294,22 +314,26 @@ def test_compiled_kernels_agree_with_plain_python():
     d = SplitData.of(inst)
     tour = np.random.default_rng(0).permutation(d.n_targets)
     empty = tuple(split_module.SplitTable.empty(len(d.rnps)))
-    for detours in (False, True):
-        args = dict(tour=tour, target_fly=d.target_fly, rnp_target_fly=d.rnp_target_fly, rnp_fly=d.rnp_fly,
-                    rnp_drive=d.rnp_drive, on_path=d.on_path, is_rnp=d.is_rnp, target_rnp=d.target_rnp,
-                    hop_closure=d.hop_closure, first_reach=d.first_reach, nearest_rnps=d.nearest_rnps,
-                    start_rnp=d.start, rule=d.rule_array, granular=0, detours=detours, reuse=0, previous=empty)
-        compiled, plain = split_module.split_table(**args), split_module.split_table.py_func(**args)
+    common = dict(tour=tour, target_fly=d.target_fly, rnp_target_fly=d.rnp_target_fly, rnp_fly=d.rnp_fly,
+                  rnp_drive=d.rnp_drive, on_path=d.on_path, is_rnp=d.is_rnp, target_rnp=d.target_rnp,
+                  hop_closure=d.hop_closure, first_reach=d.first_reach, start_rnp=d.start, rule=d.rule_array,
+                  reuse=0, previous=empty)
+    kernels = [(split_module.split_table, dict(common, detours=detours)) for detours in (False, True)]
+    kernels.append((granular.granular_table, dict(common, nearest_rnps=d.nearest_rnps, granular=2)))
+    for kernel, args in kernels:
+        compiled, plain = kernel(**args), kernel.py_func(**args)
         assert compiled[0] == plain[0]
         assert all(np.array_equal(a, b) for a, b in zip(compiled[1], plain[1], strict=True))
-    rows = rows_of(d, compiled[0], split_module.SplitTable(*compiled[1]))
-    odds = recreate.odds_array(recreate.DEFAULT_ODDS)
+    rows = rows_of(d, *split_table_of(d, tour))
+    odds = moves.odds_array(moves.DEFAULT_ODDS)
     for seed in (1, 2, 3, 99):
-        args = dict(tour=tour, rows=rows, seed=seed, max_remove=6, penalty=1.0, blink=0.01, odds=odds,
-                    target_fly=d.target_fly, rnp_target_fly=d.rnp_target_fly, rnp_fly=d.rnp_fly, on_path=d.on_path,
+        args = dict(tour=tour, rows=rows, seed=seed, odds=odds, max_remove=6, blink=0.01, penalty=1.0, n_near=8,
+                    stop_fly=d.stop_fly, rnp_drive=d.rnp_drive, on_path=d.on_path, is_rnp=d.is_rnp,
                     neighbours=d.neighbours, rule=d.rule_array)
-        a, b = recreate.ruin_recreate(**args), recreate.ruin_recreate.py_func(**args)
+        a, b = localsearch.improve(**args), localsearch.improve.py_func(**args)
         assert np.array_equal(a, b) and sorted(a.tolist()) == list(range(d.n_targets))
-        c = recreate.block_move(tour, rows, seed, odds)
-        assert np.array_equal(c, recreate.block_move.py_func(tour, rows, seed, odds))
+        c = moves.block_move(tour, rows, seed, odds)
+        assert np.array_equal(c, moves.block_move.py_func(tour, rows, seed, odds))
         assert sorted(c.tolist()) == list(range(d.n_targets))
+        child = crossover.ordered_crossover(tour, a, seed)
+        assert np.array_equal(child, crossover.ordered_crossover.py_func(tour, a, seed))

@@ -21,22 +21,23 @@ from coroute import UAV, UGV, Instance, Node, Recharge
 from coroute.evaluate import quick_mission_time
 from coroute_solvers.toursplit.crossover import ordered_crossover
 from coroute_solvers.toursplit.data import INF, SplitData
-from coroute_solvers.toursplit.granular import granular_table_of
-from coroute_solvers.toursplit.localsearch import RANDOM, RELATED, SORTIE, STRINGS, flight_matrix, improve
+from coroute_solvers.toursplit.localsearch import improve
+from coroute_solvers.toursplit.moves import DEFAULT_ODDS, MoveOdds, odds_array
 from coroute_solvers.toursplit.population import ElitePool, broken_pairs
-from coroute_solvers.toursplit.split import first_difference, rows_of, sorties_of, split, tour_cost
+from coroute_solvers.toursplit.split import first_difference, rows_of, sorties_of, split, split_table_of, tour_cost
 
 KERNEL_SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-def improved(data: SplitData, tour, seed: int, odds=(1.0, 1.0, 1.0, 1.0), max_remove: int = 3, neighbours: int = 6,
-             penalty: float = 1.0, blink: float = 0.0):
+def improved(data: SplitData, tour, seed: int, odds: MoveOdds = DEFAULT_ODDS, max_remove: int = 3,
+             neighbours: int = 6, penalty: float = 1.0, blink: float = 0.0):
     """One call of the local-search kernel on ``tour`` and its exact split."""
     _, rows = split(data, tour, 0, False)
-    dist = flight_matrix(data.target_fly, data.rnp_target_fly, data.rnp_fly)
-    return improve(np.asarray(tour, dtype=np.int64), rows, seed, np.asarray(odds, dtype=np.float64), max_remove,
-                   blink, penalty, neighbours, dist, data.rnp_drive, data.on_path, data.is_rnp, data.neighbours,
-                   data.power, data.wait_power, data.fixed_s, data.inv_rate, data.usable_j, data.first_usable_j)
+    return improve(tour=np.asarray(tour, dtype=np.int64), rows=rows, seed=seed, odds=odds_array(odds),
+                   max_remove=max_remove, blink=blink, penalty=penalty, n_near=neighbours,
+                   stop_fly=data.stop_fly,
+                   rnp_drive=data.rnp_drive, on_path=data.on_path, is_rnp=data.is_rnp, neighbours=data.neighbours,
+                   rule=data.rule_array)
 
 
 # ---------------------------------------------------------------- the granular split
@@ -46,7 +47,7 @@ def test_granular_split_with_every_rnp_is_the_exact_split(instance, random):
     data = SplitData.of(instance)
     tour = np.array(random.sample(range(data.n_targets), data.n_targets), dtype=np.int64)
     exact = tour_cost(data, tour, detours=False)
-    granular, _ = granular_table_of(data, tour, len(data.rnps))
+    granular, _ = split_table_of(data, tour, len(data.rnps))
     if exact >= INF:
         assert granular >= INF
     else:
@@ -58,7 +59,7 @@ def test_granular_split_with_every_rnp_is_the_exact_split(instance, random):
 def test_granular_split_bounds_the_exact_one_with_the_evaluators_cost(instance, random, k):
     data = SplitData.of(instance)
     tour = np.array(random.sample(range(data.n_targets), data.n_targets), dtype=np.int64)
-    cost, table = granular_table_of(data, tour, k)
+    cost, table = split_table_of(data, tour, k)
     assert cost >= tour_cost(data, tour, detours=False) * (1 - 1e-12)
     if cost < INF:
         sorties = sorties_of(data, tour, rows_of(data, cost, table))
@@ -73,28 +74,26 @@ def test_granular_split_reusing_a_prefix_equals_a_fresh_split(instance, random, 
     first = np.array(random.sample(range(n), n), dtype=np.int64)
     keep = random.randint(0, n)
     second = np.concatenate((first[:keep], np.array(random.sample(first[keep:].tolist(), n - keep), dtype=np.int64)))
-    _, table = granular_table_of(data, first, k)
-    fresh = granular_table_of(data, second, k)
-    reused = granular_table_of(data, second, k, first_difference(first, second), table)
+    _, table = split_table_of(data, first, k)
+    fresh = split_table_of(data, second, k)
+    reused = split_table_of(data, second, k, first_difference(first, second), table)
     assert fresh[0] == reused[0]
     assert np.array_equal(rows_of(data, *fresh), rows_of(data, *reused))
 
 
 # ---------------------------------------------------------------- the local search
+#: Each ruin operator alone: random, related, whole sortie, strings (the rest).
+ONE_RUIN = [MoveOdds(1, 0, 0), MoveOdds(0, 1, 0), MoveOdds(0, 0, 1), MoveOdds(0, 0, 0)]
+
+
 @KERNEL_SETTINGS
-@given(instances(max_aoi=10, max_rnp=4, max_road=2), st.integers(1, 2**62), st.sampled_from(range(4)))
-def test_improve_returns_a_permutation_and_repeats(instance, seed, ruin):
+@given(instances(max_aoi=10, max_rnp=4, max_road=2), st.integers(1, 2**62), st.sampled_from(ONE_RUIN))
+def test_improve_returns_a_permutation_and_repeats(instance, seed, odds):
     data = SplitData.of(instance)
     tour = np.random.default_rng(seed % 1000).permutation(data.n_targets)
-    odds = np.zeros(4)
-    odds[ruin] = 1.0
     first = improved(data, tour, seed, odds)
     assert sorted(first.tolist()) == list(range(data.n_targets))
     assert np.array_equal(first, improved(data, tour, seed, odds))
-
-
-def test_ruin_operators_are_numbered_as_their_odds():
-    assert (RANDOM, RELATED, STRINGS, SORTIE) == (0, 1, 2, 3)
 
 
 def line_instance() -> Instance:

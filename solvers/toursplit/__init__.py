@@ -1,8 +1,9 @@
-"""``toursplit``: giant tour + exact split DP over the rendezvous RNPs, improved by ruin and recreate.
+"""``toursplit``: giant tours, an exact split into sorties over the rendezvous RNPs, a late-acceptance local search.
 
 See ``docs/toursplit.md`` for the design and its justification.
 """
 
-from .solve import DEFAULT_STOP, solve
+from .moves import DEFAULT_ODDS, MoveOdds
+from .solve import default_stop, solve
 
-__all__ = ["solve", "DEFAULT_STOP"]
+__all__ = ["solve", "default_stop", "MoveOdds", "DEFAULT_ODDS"]

@@ -13,7 +13,7 @@ import numpy as np
 
 from coroute.jit import njit
 
-from .localsearch import _below, _xorshift
+from .moves import below, seeded, xorshift
 
 
 @njit
@@ -24,16 +24,13 @@ def ordered_crossover(first, second, seed):
     if n < 2:
         child[:] = first
         return child
-    x = np.uint64(seed) | np.uint64(1)
-    for _ in range(4):
-        x = _xorshift(x)
-    x = _xorshift(x)
-    a = _below(x, n)
-    x = _xorshift(x)
-    b = _below(x, n)
+    x = xorshift(seeded(seed))
+    a = below(x, n)
+    x = xorshift(x)
+    b = below(x, n)
     while b == a:
-        x = _xorshift(x)
-        b = _below(x, n)
+        x = xorshift(x)
+        b = below(x, n)
     taken = np.zeros(n, dtype=np.bool_)
     # The slice a..b of the first parent (cyclically, b included), in place.
     p = a

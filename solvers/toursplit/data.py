@@ -11,12 +11,28 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from coroute.jit import njit
 from coroute.model import Instance
 from coroute.tables import SortieRule, Tables, feasible_times
 from coroute_solvers.common import cheapest_chains, hop_times
 
 #: Stands for "impossible" in the kernels (finite, so sums never turn into NaN).
 INF = 1e300
+#: A split state's take-off before anything is flown (the vehicles at the start, on the start battery).
+VIRGIN = -1
+
+
+@njit
+def blank_table(n, m):
+    """A split table for ``n`` targets and ``m`` RNPs with nothing reached (``split.SplitTable``'s arrays)."""
+    arrived = np.full((n + 1, m), INF)
+    departed = np.full((n + 1, m), INF)
+    from_i = np.full((n + 1, m), -1, dtype=np.int64)
+    from_r = np.full((n + 1, m), -1, dtype=np.int64)
+    from_w = np.full((n + 1, m), -1, dtype=np.int64)
+    moved_from = np.full((n + 1, m), -1, dtype=np.int64)
+    reach = np.full(n + 1, n + 1, dtype=np.int64)
+    return arrived, departed, from_i, from_r, from_w, moved_from, reach
 
 
 @dataclass(frozen=True)
@@ -32,6 +48,9 @@ class SplitData:
         Node indices of the RNPs; ``start`` is the start's position among them.
     target_fly, rnp_target_fly, rnp_fly, rnp_drive
         UAV flight seconds target-target, RNP-target, RNP-RNP; UGV seconds RNP-RNP.
+    stop_fly
+        The three flight tables as one matrix over the *stops* of a sortie: targets
+        ``0..n-1``, then RNPs ``n..n+m-1`` (the local search indexes it without branches).
     on_path
         ``on_path[r, s, t]``: target ``t`` lies on the UGV's shortest road path from RNP
         ``r`` to RNP ``s`` (ends included), so a sortie ``r -> s`` covers it for free.
@@ -60,6 +79,7 @@ class SplitData:
     rnp_target_fly: np.ndarray
     rnp_fly: np.ndarray
     rnp_drive: np.ndarray
+    stop_fly: np.ndarray
     on_path: np.ndarray
     is_rnp: np.ndarray
     target_rnp: np.ndarray
@@ -103,10 +123,11 @@ class SplitData:
         target_fly = np.ascontiguousarray(fly_s[np.ix_(targets, targets)])
         neighbours = np.argsort(target_fly, axis=1, kind="stable")[:, 1:].astype(np.int64) if n > 1 else (
             np.zeros((n, 0), dtype=np.int64))
+        rnp_target_fly = np.ascontiguousarray(fly_s[np.ix_(rnps, targets)]).reshape(m, n)
         return cls(
-            targets=targets, rnps=rnps, start=start, target_fly=target_fly,
-            rnp_target_fly=np.ascontiguousarray(fly_s[np.ix_(rnps, targets)]).reshape(m, n),
+            targets=targets, rnps=rnps, start=start, target_fly=target_fly, rnp_target_fly=rnp_target_fly,
             rnp_fly=np.ascontiguousarray(rnp_fly), rnp_drive=np.ascontiguousarray(rnp_drive),
+            stop_fly=np.ascontiguousarray(np.block([[target_fly, rnp_target_fly.T], [rnp_target_fly, rnp_fly]])),
             on_path=on_path, is_rnp=np.array([instance.nodes[t].kind == "rnp" for t in targets], dtype=np.bool_),
             target_rnp=np.array([int(np.flatnonzero(rnps == t)[0]) if instance.nodes[t].kind == "rnp" else -1
                                  for t in targets], dtype=np.int64),

@@ -37,12 +37,16 @@ from __future__ import annotations
 import numpy as np
 
 from coroute.jit import njit
+from coroute.tables import (
+    energy_limit_jit,
+    flight_energy_jit,
+    recharge_time_jit,
+    rule_from_array_jit,
+    sortie_duration_jit,
+    sortie_energy_jit,
+)
 
-from .data import INF, SplitData
-from .split import Table
-
-#: Marks the "nothing flown yet" source (vehicles at the depot, the start battery).
-_VIRGIN = -1
+from .data import INF, VIRGIN, blank_table
 
 
 @njit
@@ -55,7 +59,7 @@ def _candidates(tour, near, is_rnp, target_rnp, depot, m):
     """
     n = tour.shape[0]
     k = near.shape[1]
-    cand = np.empty((n + 1, 2 * k + 3), dtype=np.int64)
+    cand = np.empty((n + 1, max(2 * k + 3, m)), dtype=np.int64)
     size = np.zeros(n + 1, dtype=np.int64)
     stamp = np.full(m, -1, dtype=np.int64)
     before = np.full(n + 1, -1, dtype=np.int64)  # the last AOI of tour[:i]
@@ -66,6 +70,11 @@ def _candidates(tour, near, is_rnp, target_rnp, depot, m):
         after[i] = after[i + 1] if is_rnp[tour[i]] else tour[i]
     for i in range(n + 1):
         c = 0
+        if k >= m:  # every RNP: the exact split's states
+            for r in range(m):
+                cand[i, r] = r
+            size[i] = m
+            continue
         if i == 0:
             cand[i, c] = depot
             stamp[depot] = i
@@ -95,28 +104,33 @@ def _candidates(tour, near, is_rnp, target_rnp, depot, m):
 
 
 @njit
-def granular_table(tour, near, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, is_rnp, target_rnp, power,
-                   wait_power, fixed_s, inv_rate, usable, first_usable, first_refill, depot, closure, first_reach,
-                   start, prev_arrived, prev_departed, prev_from_i, prev_from_r, prev_moved_from, prev_reach):
-    """Fill the granular split table of ``tour``; see the module docstring.
+def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, is_rnp, target_rnp, hop_closure,
+                   first_reach, nearest_rnps, start_rnp, rule, granular, reuse, previous):
+    """Fill the granular split table of ``tour``; see the module docstring. Call it with keyword arguments.
 
-    Returns ``(cost, arrived, departed, from_i, from_r, from_w, moved_from, reach)`` as
-    :func:`.split.split_table` does (``from_w`` is all -1: no UGV detours here).
-    ``start > 0`` reuses the ``prev_*`` table of a tour equal to ``tour`` on
-    ``tour[:start]``.
+    The arrays are :class:`.data.SplitData`'s of the same names (``start_rnp`` its
+    ``start``, ``rule`` its ``rule_array``); ``granular = k``: the RNPs kept per anchor.
+    ``reuse > 0`` reuses the table ``previous`` (the arrays of a :class:`.split.SplitTable`)
+    of a tour equal to ``tour`` on ``tour[:reuse]``.
+
+    Returns
+    -------
+    (cost, table)
+        As :func:`.split.split_table` (``from_w`` is all -1: no UGV detours here).
     """
+    rules = rule_from_array_jit(rule)
+    usable, first_usable = energy_limit_jit(rules, False), energy_limit_jit(rules, True)
+    prev_arrived, prev_departed, prev_from_i, prev_from_r, _, prev_moved_from, prev_reach = previous
+    closure = hop_closure
+    depot = start_rnp
+    start = reuse
+    near = nearest_rnps[:, :min(max(granular, 1), nearest_rnps.shape[1])]  # k >= m: every RNP
     n = tour.shape[0]
     m = rnp_fly.shape[0]
-    monotone = wait_power <= power
-    arrived = np.full((n + 1, m), INF)
-    departed = np.full((n + 1, m), INF)
-    from_i = np.full((n + 1, m), -1, dtype=np.int64)
-    from_r = np.full((n + 1, m), -1, dtype=np.int64)
-    from_w = np.full((n + 1, m), -1, dtype=np.int64)
-    moved_from = np.full((n + 1, m), -1, dtype=np.int64)
-    reach = np.full(n + 1, n + 1, dtype=np.int64)
+    monotone = rules.wait_power_w <= rules.power_w
+    arrived, departed, from_i, from_r, from_w, moved_from, reach = blank_table(n, m)
     if n == 0:
-        return 0.0, arrived, departed, from_i, from_r, from_w, moved_from, reach
+        return 0.0, (arrived, departed, from_i, from_r, from_w, moved_from, reach)
     cand, size = _candidates(tour, near, is_rnp, target_rnp, depot, m)
     block = np.empty(n, dtype=np.int64)
     flown = np.empty(n)
@@ -170,8 +184,9 @@ def granular_table(tour, near, target_fly, rnp_target_fly, rnp_fly, rnp_drive, o
                 departed[i, r] = best
                 moved_from[i, r] = arg
         for src in range(n_sources + 1 if i == 0 else n_sources):
-            if i == 0 and src == n_sources:
-                r, base, budget, tag = depot, first_refill, first_usable, _VIRGIN
+            virgin = i == 0 and src == n_sources
+            if virgin:
+                r, base, budget, tag = depot, 0.0, first_usable, VIRGIN
             else:
                 r = sources[src]
                 base, budget, tag = departed[i, r], usable, r
@@ -189,7 +204,7 @@ def granular_table(tour, near, target_fly, rnp_target_fly, rnp_fly, rnp_drive, o
                 if not is_rnp[t]:
                     aois += rnp_target_fly[r, t] if last_aoi < 0 else target_fly[last_aoi, t]
                     last_aoi = t
-                    if power * aois > budget:
+                    if flight_energy_jit(rules, aois) > budget:
                         break
                 else:
                     rnp_at[n_rnp] = x
@@ -229,13 +244,12 @@ def granular_table(tour, near, target_fly, rnp_target_fly, rnp_fly, rnp_drive, o
                         kept = x
                     fly += rnp_fly[r, s] if kept < 0 else rnp_target_fly[s, block[kept]]
                     drive = rnp_drive[r, s]
-                    wait = drive - fly if drive > fly else 0.0
-                    energy = power * fly + wait_power * wait
+                    energy = sortie_energy_jit(rules, fly, drive)
                     if energy > budget:
                         if monotone:
                             dead[s] = scan  # the flight to s only grows with the block
                         continue
-                    cost = base + (fly if fly > drive else drive) + fixed_s + energy * inv_rate
+                    cost = base + sortie_duration_jit(fly, drive) + recharge_time_jit(rules, energy, virgin)
                     if cost < arrived[j, s]:
                         arrived[j, s] = cost
                         from_i[j, s] = i
@@ -244,26 +258,5 @@ def granular_table(tour, near, target_fly, rnp_target_fly, rnp_fly, rnp_drive, o
     for s in range(m):
         if arrived[n, s] < cost:
             cost = arrived[n, s]
-    return cost, arrived, departed, from_i, from_r, from_w, moved_from, reach
+    return cost, (arrived, departed, from_i, from_r, from_w, moved_from, reach)
 
-
-def granular_table_of(data: SplitData, tour: np.ndarray, k: int, start: int = 0,
-                      previous: Table | None = None) -> tuple[float, Table]:
-    """The granular split table of ``tour`` with ``k`` RNPs per target, reusing ``previous`` on ``tour[:start]``.
-
-    ``previous`` must be the granular table (same ``k``) of a tour equal to ``tour`` on
-    ``tour[:start]``.
-    """
-    d = data
-    m = len(d.rnps)
-    near = d.nearest_rnps[:, :max(1, min(k, m))] if d.n_targets else np.zeros((0, 1), dtype=np.int64)
-    if previous is None or start <= 0:
-        start = 0
-        z, iz = np.zeros((1, m)), np.zeros((1, m), dtype=np.int64)
-        previous = (z, z, iz, iz, iz, iz, np.zeros(1, dtype=np.int64))
-    arrived, departed, from_i, from_r, _, moved_from, reach = previous
-    out = granular_table(np.ascontiguousarray(tour, dtype=np.int64), np.ascontiguousarray(near), d.target_fly,
-                         d.rnp_target_fly, d.rnp_fly, d.rnp_drive, d.on_path, d.is_rnp, d.target_rnp, d.power,
-                         d.wait_power, d.fixed_s, d.inv_rate, d.usable_j, d.first_usable_j, d.first_refill_s, d.depot,
-                         d.hop_closure, d.first_reach, start, arrived, departed, from_i, from_r, moved_from, reach)
-    return out[0], out[1:]

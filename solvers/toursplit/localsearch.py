@@ -14,7 +14,8 @@ split chose, keeping each sortie's take-off and landing RNP (and UGV route) fixe
    ``K`` nearest targets ``v`` (granular neighbourhoods, Toth & Vigo 2003, as in
    Vidal's HGS): relocate ``u`` (or ``u`` and its successor, in either order) after
    ``v``, or ``u`` before ``v``; swap them; exchange the tails of their sorties (2-opt*);
-   or reverse the visits between them (2-opt); and hand a flown
+   or reverse the visits between them, or between ``u`` and an end of its sortie (2-opt);
+   and hand a flown
    RNP target to a sortie whose UGV route passes it. Only targets next to a change are
    examined (a work queue), so a call costs ``O(K)`` per target moved, not ``O(n)``.
 
@@ -39,44 +40,32 @@ from __future__ import annotations
 import numpy as np
 
 from coroute.jit import njit
+from coroute.tables import (
+    energy_limit_jit,
+    recharge_time_jit,
+    rule_from_array_jit,
+    sortie_duration_jit,
+    sortie_energy_jit,
+)
 
-#: Ruin operators, in the order of ``odds``.
+from .moves import below, odds_of, seeded, unit, xorshift
+
+#: The ruin operators.
 RANDOM, RELATED, STRINGS, SORTIE = 0, 1, 2, 3
+
 #: Smallest gain a move must bring (seconds), so that rounding never cycles the search.
 _EPS = 1e-9
 
 
-@njit
-def _xorshift(x):
-    """The next state of a 64-bit xorshift generator (Marsaglia 2003)."""
-    x ^= x << np.uint64(13)
-    x ^= x >> np.uint64(7)
-    x ^= x << np.uint64(17)
-    return x
-
-
-@njit
-def _below(x, n):
-    """A draw in ``0..n-1`` from state ``x``."""
-    return np.int64(x % np.uint64(n))
-
-
-@njit
-def _unit(x):
-    """A draw in [0, 1) from state ``x``."""
-    return np.float64(x >> np.uint64(11)) * (1.0 / 9007199254740992.0)
-
-
-@njit
-def _price(fly, count, same_ends, drive, budget, power, wait_power, fixed_s, inv_rate, penalty):
-    """A sortie's cost for its flight ``fly`` (see the module docstring)."""
+@njit(inline=True)
+def _price(fly, count, same_ends, drive, budget, rules, penalty):
+    """A sortie's cost for its flight ``fly`` (see the module docstring): the evaluator's rule, plus the penalty."""
     if count == 0 and same_ends:
         return 0.0
-    wait = drive - fly if drive > fly else 0.0
-    energy = power * fly + wait_power * wait
-    cost = (fly if fly > drive else drive) + fixed_s + energy * inv_rate
+    energy = sortie_energy_jit(rules, fly, drive)
+    cost = sortie_duration_jit(fly, drive) + recharge_time_jit(rules, energy, False)
     if energy > budget:
-        cost += penalty * (energy - budget) / power
+        cost += penalty * (energy - budget) / rules.power_w
     return cost
 
 
@@ -134,6 +123,27 @@ def _link_after(u, v, b, first, last, nxt, prv):
 
 
 @njit
+def _reverse(a, x, y, first, last, nxt, prv):
+    """Reverse the run ``x .. y`` of sortie ``a``'s chain (``x`` before ``y``) in place."""
+    p, q = prv[x], nxt[y]
+    t = x
+    while t != q:
+        after = nxt[t]
+        nxt[t], prv[t] = prv[t], after
+        t = after
+    if p >= 0:
+        nxt[p] = y
+    else:
+        first[a] = y
+    prv[y] = p
+    nxt[x] = q
+    if q >= 0:
+        prv[q] = x
+    else:
+        last[a] = x
+
+
+@njit
 def _push(t, queue, queued, tail):
     """Queue target ``t`` unless it is queued already; returns the new tail."""
     if t >= 0 and not queued[t]:
@@ -144,8 +154,8 @@ def _push(t, queue, queued, tail):
 
 
 @njit
-def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rnp_drive, on_path, is_rnp,
-            neighbours, power, wait_power, fixed_s, inv_rate, usable, first_usable):
+def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, stop_fly, rnp_drive, on_path, is_rnp,
+            neighbours, rule):
     """A candidate tour from ``tour`` and its split ``rows``: ruin, recreate, local search, flatten.
 
     Parameters
@@ -155,22 +165,24 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
     seed
         Seeds the kernel's xorshift generator.
     odds
-        Weights of the ruin operators ``RANDOM, RELATED, STRINGS, SORTIE``.
+        :func:`.moves.odds_array` of the :class:`.moves.MoveOdds`: which ruin operator,
+        in which order recreate puts the targets back.
     max_remove
-        Most targets removed by the first three (a sortie ruin removes one whole sortie).
+        Most targets removed by a ruin (a sortie ruin removes one whole sortie).
     blink, penalty
         Probability of skipping an insertion place; seconds of cost per second of flight
         beyond a sortie's battery.
     n_near
         ``K``: the neighbours examined per target, in recreate and local search.
-    dist
-        Flight seconds between targets ``0..n-1`` and RNPs ``n..n+m-1``
-        (:func:`flight_matrix`).
+    stop_fly, rnp_drive, on_path, is_rnp, neighbours, rule
+        :class:`.data.SplitData`'s arrays of these names (``stop_fly``: flight seconds
+        between targets ``0..n-1`` and RNPs ``n..n+m-1``; ``rule``: its ``rule_array``).
     """
+    dist = stop_fly
+    rules = rule_from_array_jit(rule)
+    chance = odds_of(odds)
     n = tour.shape[0]
-    x = np.uint64(seed) | np.uint64(1)
-    for _ in range(4):
-        x = _xorshift(x)
+    x = seeded(seed)
     n_rows = rows.shape[0]
     n_seg = 0
     for k in range(n_rows):
@@ -215,7 +227,7 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
         start_node[a], end_node[a] = n + r, n + s
         same[a] = r == s
         drive[a] = rnp_drive[r, s] if w < 0 else rnp_drive[r, w] + rnp_drive[w, s]
-        budget[a] = first_usable if k == 0 else usable
+        budget[a] = energy_limit_jit(rules, k == 0)
         if n_rnp_targets:
             for t in range(n):
                 if is_rnp[t]:
@@ -234,30 +246,31 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
     removed = np.zeros(n, dtype=np.bool_)
     out = np.empty(n, dtype=np.int64)  # the removed targets
     n_out = 0
-    total = 0.0
-    for q in range(odds.shape[0]):
-        total += odds[q]
-    x = _xorshift(x)
-    pick = _unit(x) * total
-    op = 0
-    while op < odds.shape[0] - 1 and pick >= odds[op]:
-        pick -= odds[op]
-        op += 1
+    x = xorshift(x)
+    pick = unit(x)
+    if pick < chance.random_ruin:
+        op = RANDOM
+    elif pick < chance.random_ruin + chance.related_ruin:
+        op = RELATED
+    elif pick < chance.random_ruin + chance.related_ruin + chance.sortie_ruin:
+        op = SORTIE
+    else:
+        op = STRINGS
     if op == SORTIE and n_seg < 2:
         op = RELATED
-    x = _xorshift(x)
-    k_target = 1 + _below(x, max_remove)
+    x = xorshift(x)
+    k_target = 1 + below(x, max_remove)
     if op == RANDOM:
         while n_out < k_target and n_out < n:
-            x = _xorshift(x)
-            t = _below(x, n)
+            x = xorshift(x)
+            t = below(x, n)
             if not removed[t]:
                 removed[t] = True
                 out[n_out] = t
                 n_out += 1
     elif op == RELATED:
-        x = _xorshift(x)
-        t0 = _below(x, n)
+        x = xorshift(x)
+        t0 = below(x, n)
         removed[t0] = True
         out[0] = t0
         n_out = 1
@@ -270,8 +283,8 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                 out[n_out] = t
                 n_out += 1
     elif op == STRINGS:
-        x = _xorshift(x)
-        t0 = _below(x, n)
+        x = xorshift(x)
+        t0 = below(x, n)
         done = np.zeros(n_seg, dtype=np.bool_)
         max_string = 1 + max_remove // 2
         q = -1
@@ -282,11 +295,11 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
             if free[u] or removed[u] or done[a]:
                 continue
             done[a] = True
-            x = _xorshift(x)
-            length = min(1 + _below(x, max_string), count[a])
+            x = xorshift(x)
+            length = min(1 + below(x, max_string), count[a])
             # A run of `length` consecutive visits of sortie a through u, placed at random.
-            x = _xorshift(x)
-            back = _below(x, length)
+            x = xorshift(x)
+            back = below(x, length)
             t = u
             while back > 0 and prv[t] >= 0:
                 t = prv[t]
@@ -301,10 +314,10 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                 c += 1
     else:
         # One whole sortie, the lighter of two drawn at random.
-        x = _xorshift(x)
-        a = _below(x, n_seg)
-        x = _xorshift(x)
-        b = _below(x, n_seg)
+        x = xorshift(x)
+        a = below(x, n_seg)
+        x = xorshift(x)
+        b = below(x, n_seg)
         if count[b] < count[a]:
             a = b
         for t in range(n):
@@ -324,12 +337,12 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
     # ---------------------------------------------------------------- recreate
     # In random order, or by flight from the nearest sortie end (far first, or near first).
     for c in range(n_out - 1, 0, -1):
-        x = _xorshift(x)
-        d = _below(x, c + 1)
+        x = xorshift(x)
+        d = below(x, c + 1)
         out[c], out[d] = out[d], out[c]
-    x = _xorshift(x)
-    how = _unit(x)
-    if how >= 0.5 and n_out > 1:
+    x = xorshift(x)
+    how = unit(x)
+    if how < chance.far_first + chance.near_first and n_out > 1:
         key = np.empty(n_out)
         for c in range(n_out):
             nearest = 1e300
@@ -337,7 +350,7 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                 y = dist[start_node[a], out[c]]
                 if y < nearest:
                     nearest = y
-            key[c] = -nearest if how < 0.75 else nearest
+            key[c] = -nearest if how < chance.far_first else nearest
         out[:n_out] = out[:n_out][np.argsort(key, kind="mergesort")]
     queue = np.empty(n + 1, dtype=np.int64)
     queued = np.zeros(n, dtype=np.bool_)
@@ -376,21 +389,19 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                     y0, y1 = -1, first[a]
                     y2 = -1
                     n_gaps = count[a] + 1
-                old = _price(fly[a], count[a], same[a], drive[a], budget[a], power, wait_power, fixed_s, inv_rate,
-                             penalty)
+                old = _price(fly[a], count[a], same[a], drive[a], budget[a], rules, penalty)
                 for g in range(n_gaps):
                     if scan == 0 and g == 1:
                         y0, y1 = y2, w  # before w
                     if g > 0 and scan == 1:
                         y0, y1 = y1, nxt[y1]
-                    x = _xorshift(x)
-                    if best_a >= 0 and _unit(x) < blink:
+                    x = xorshift(x)
+                    if best_a >= 0 and unit(x) < blink:
                         continue
                     p0 = y0 if y0 >= 0 else start_node[a]
                     p1 = y1 if y1 >= 0 else end_node[a]
                     delta = dist[p0, v] + dist[v, p1] - dist[p0, p1]
-                    cost = _price(fly[a] + delta, count[a] + 1, same[a], drive[a], budget[a], power, wait_power,
-                                  fixed_s, inv_rate, penalty) - old
+                    cost = _price(fly[a] + delta, count[a] + 1, same[a], drive[a], budget[a], rules, penalty) - old
                     if cost < best:
                         best, best_a, best_after = cost, a, y0
         a = best_a
@@ -412,10 +423,9 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
         p, q = prv[u], nxt[u]
         pu = p if p >= 0 else start_node[a]
         qu = q if q >= 0 else end_node[a]
-        cost_a = _price(fly[a], count[a], same[a], drive[a], budget[a], power, wait_power, fixed_s, inv_rate, penalty)
+        cost_a = _price(fly[a], count[a], same[a], drive[a], budget[a], rules, penalty)
         gain_u = dist[pu, u] + dist[u, qu] - dist[pu, qu]
-        without_u = _price(fly[a] - gain_u, count[a] - 1, same[a], drive[a], budget[a], power, wait_power, fixed_s,
-                           inv_rate, penalty) - cost_a
+        without_u = _price(fly[a] - gain_u, count[a] - 1, same[a], drive[a], budget[a], rules, penalty) - cost_a
         moved = -1  # the neighbour v of the move applied, if any
         if is_rnp[u] and without_u < -_EPS:
             # A flown RNP target that some sortie's UGV route passes: let that sortie cover it.
@@ -427,6 +437,29 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                     _refresh(a, first, nxt, route_of, pos, pre, fly, count, last, start_node, end_node, dist)
                     moved = u
                     break
+        if moved < 0 and count[a] > 1:
+            # 2-opt with the sortie's ends: reverse its visits up to u, or from u on.
+            ends_kind, ends_delta = -1, -_EPS
+            start_a, end_a, front, back = start_node[a], end_node[a], first[a], last[a]
+            if u != front:
+                da = dist[start_a, u] + dist[front, qu] - dist[start_a, front] - dist[u, qu]
+                delta = _price(fly[a] + da, count[a], same[a], drive[a], budget[a], rules, penalty) - cost_a
+                if delta < ends_delta:
+                    ends_kind, ends_delta = 0, delta
+            if u != back:
+                da = dist[pu, back] + dist[u, end_a] - dist[pu, u] - dist[back, end_a]
+                delta = _price(fly[a] + da, count[a], same[a], drive[a], budget[a], rules, penalty) - cost_a
+                if delta < ends_delta:
+                    ends_kind, ends_delta = 1, delta
+            if ends_kind >= 0:
+                if ends_kind == 0:
+                    _reverse(a, front, u, first, last, nxt, prv)
+                else:
+                    _reverse(a, u, back, first, last, nxt, prv)
+                _refresh(a, first, nxt, route_of, pos, pre, fly, count, last, start_node, end_node, dist)
+                moved = u
+                tail = _push(front, queue, queued, tail)
+                tail = _push(back, queue, queued, tail)
         c = 0
         while moved < 0 and c < near:
             v = neighbours[u, c]
@@ -439,24 +472,21 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
             qv = wv if wv >= 0 else end_node[b]
             best, kind = -_EPS, -1
             if a != b:
-                cost_b = _price(fly[b], count[b], same[b], drive[b], budget[b], power, wait_power, fixed_s, inv_rate,
-                                penalty)
+                cost_b = _price(fly[b], count[b], same[b], drive[b], budget[b], rules, penalty)
                 # Relocate u after v (kind 0) or before v (kind 1).
                 for side in range(2):
                     y0 = v if side == 0 else pv
                     y1 = qv if side == 0 else v
                     ins = dist[y0, u] + dist[u, y1] - dist[y0, y1]
-                    delta = without_u + _price(fly[b] + ins, count[b] + 1, same[b], drive[b], budget[b], power,
-                                               wait_power, fixed_s, inv_rate, penalty) - cost_b
+                    delta = without_u - cost_b + _price(fly[b] + ins, count[b] + 1, same[b], drive[b], budget[b], rules,
+                                                        penalty)
                     if delta < best:
                         best, kind = delta, side
                 # Swap u and v (kind 2).
                 da = dist[pu, v] + dist[v, qu] - dist[pu, u] - dist[u, qu]
                 db = dist[pv, u] + dist[u, qv] - dist[pv, v] - dist[v, qv]
-                delta = (_price(fly[a] + da, count[a], same[a], drive[a], budget[a], power, wait_power, fixed_s,
-                                inv_rate, penalty) - cost_a
-                         + _price(fly[b] + db, count[b], same[b], drive[b], budget[b], power, wait_power, fixed_s,
-                                  inv_rate, penalty) - cost_b)
+                delta = (_price(fly[a] + da, count[a], same[a], drive[a], budget[a], rules, penalty) - cost_a
+                         + _price(fly[b] + db, count[b], same[b], drive[b], budget[b], rules, penalty) - cost_b)
                 if delta < best:
                     best, kind = delta, 2
                 # 2-opt* (kind 3): u followed by v's successors, v by u's; each sortie keeps its ends.
@@ -468,9 +498,9 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                                else dist[v, eb])
                 na = pos[u] + count[b] - pos[v]
                 nb = pos[v] + count[a] - pos[u]
-                delta = (_price(fa, na, same[a], drive[a], budget[a], power, wait_power, fixed_s, inv_rate, penalty)
+                delta = (_price(fa, na, same[a], drive[a], budget[a], rules, penalty)
                          - cost_a
-                         + _price(fb, nb, same[b], drive[b], budget[b], power, wait_power, fixed_s, inv_rate, penalty)
+                         + _price(fb, nb, same[b], drive[b], budget[b], rules, penalty)
                          - cost_b)
                 if delta < best:
                     best, kind = delta, 3
@@ -479,13 +509,12 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                     qq = nxt[q]
                     qq = qq if qq >= 0 else end_node[a]
                     fa = fly[a] - dist[pu, u] - dist[u, q] - dist[q, qq] + dist[pu, qq]
-                    removal = _price(fa, count[a] - 2, same[a], drive[a], budget[a], power, wait_power, fixed_s,
-                                     inv_rate, penalty) - cost_a
+                    removal = _price(fa, count[a] - 2, same[a], drive[a], budget[a], rules, penalty) - cost_a
                     for turn in range(2):
                         head_, tail_ = (u, q) if turn == 0 else (q, u)
                         ins = dist[v, head_] + dist[u, q] + dist[tail_, qv] - dist[v, qv]
-                        delta = removal + _price(fly[b] + ins, count[b] + 2, same[b], drive[b], budget[b], power,
-                                                 wait_power, fixed_s, inv_rate, penalty) - cost_b
+                        delta = removal - cost_b + _price(fly[b] + ins, count[b] + 2, same[b], drive[b], budget[b],
+                                                          rules, penalty)
                         if delta < best:
                             best, kind = delta, 5 + turn
             else:
@@ -496,15 +525,14 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                     y0 = v if side == 0 else pv
                     y1 = qv if side == 0 else v
                     ins = dist[y0, u] + dist[u, y1] - dist[y0, y1]
-                    delta = _price(fly[a] - gain_u + ins, count[a], same[a], drive[a], budget[a], power, wait_power,
-                                   fixed_s, inv_rate, penalty) - cost_a
+                    delta = _price(fly[a] - gain_u + ins, count[a], same[a], drive[a], budget[a], rules,
+                                   penalty) - cost_a
                     if delta < best:
                         best, kind = delta, side
                 if q != v and p != v:
                     da = (dist[pu, v] + dist[v, qu] + dist[pv, u] + dist[u, qv]
                           - dist[pu, u] - dist[u, qu] - dist[pv, v] - dist[v, qv])
-                    delta = _price(fly[a] + da, count[a], same[a], drive[a], budget[a], power, wait_power, fixed_s,
-                                   inv_rate, penalty) - cost_a
+                    delta = _price(fly[a] + da, count[a], same[a], drive[a], budget[a], rules, penalty) - cost_a
                     if delta < best:
                         best, kind = delta, 2
                 # 2-opt (kind 4): reverse what lies strictly after the earlier of u, v up to the later one.
@@ -514,8 +542,7 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                     hi_next = nxt[hi]
                     h1 = hi_next if hi_next >= 0 else end_node[a]
                     da = dist[lo, hi] + dist[lo_next, h1] - dist[lo, lo_next] - dist[hi, h1]
-                    delta = _price(fly[a] + da, count[a], same[a], drive[a], budget[a], power, wait_power, fixed_s,
-                                   inv_rate, penalty) - cost_a
+                    delta = _price(fly[a] + da, count[a], same[a], drive[a], budget[a], rules, penalty) - cost_a
                     if delta < best:
                         best, kind = delta, 4
             if kind < 0:
@@ -552,20 +579,7 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
                     prv[tail_a] = v
             else:
                 lo, hi = (u, v) if pos[u] < pos[v] else (v, u)
-                lo_next, hi_next = nxt[lo], nxt[hi]
-                t = lo_next
-                before = lo
-                while t != hi_next:
-                    after = nxt[t]
-                    nxt[t] = before
-                    prv[t] = after
-                    before = t
-                    t = after
-                nxt[lo] = hi
-                prv[hi] = lo
-                nxt[lo_next] = hi_next
-                if hi_next >= 0:
-                    prv[hi_next] = lo_next
+                _reverse(a, nxt[lo], hi, first, last, nxt, prv)
             _refresh(a, first, nxt, route_of, pos, pre, fly, count, last, start_node, end_node, dist)
             if b != a:
                 _refresh(b, first, nxt, route_of, pos, pre, fly, count, last, start_node, end_node, dist)
@@ -597,7 +611,3 @@ def improve(tour, rows, seed, odds, max_remove, blink, penalty, n_near, dist, rn
             t = nxt[t]
     return result
 
-
-def flight_matrix(target_fly: np.ndarray, rnp_target_fly: np.ndarray, rnp_fly: np.ndarray) -> np.ndarray:
-    """Flight seconds between targets ``0..n-1`` and RNPs ``n..n+m-1``, one matrix."""
-    return np.ascontiguousarray(np.block([[target_fly, rnp_target_fly.T], [rnp_target_fly, rnp_fly]]))

@@ -5,7 +5,7 @@ One *iteration* makes one candidate tour from the incumbent and prices it with a
 - most iterations ruin and recreate the incumbent's sorties and run a granular local
   search on them (:func:`.localsearch.improve`);
 - a share ``block_share`` moves or reverses whole runs of sorties instead
-  (:func:`.recreate.block_move`), which changes where the UGV drives.
+  (:func:`.moves.block_move`), which changes where the UGV drives.
 
 The split is exact (:mod:`.split`, with UGV detours on small instances) or, with many
 RNPs, granular (:mod:`.granular`: the few RNPs near each cut). Late acceptance hill
@@ -40,11 +40,10 @@ from coroute.solver import SearchClock, TracePoint
 
 from .crossover import ordered_crossover
 from .data import INF, SplitData
-from .granular import granular_table_of
-from .localsearch import flight_matrix, improve
+from .localsearch import improve
+from .moves import DEFAULT_ODDS, MoveOdds, block_move, odds_array
 from .polish import polish
 from .population import ElitePool
-from .recreate import block_move
 from .split import first_difference, rows_of, sorties_of, split, split_table_of
 
 #: How many candidate splits are remembered (the cache only saves time, never changes a result).
@@ -59,8 +58,8 @@ class Settings:
     penalty: float = 1.0
     blink: float = 0.01
     neighbours: int = 12
-    ruin_odds: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
-    block_share: float = 0.2
+    odds: MoveOdds = DEFAULT_ODDS
+    block_share: float = 0.3
     shortest: int = 50
     longest: int = 1000
     per_entry: int = 20
@@ -91,9 +90,7 @@ class Pricer:
         self.data, self.granular, self.detours = data, granular, detours
 
     def table(self, tour: np.ndarray, start: int = 0, previous=None):
-        if self.granular:
-            return granular_table_of(self.data, tour, self.granular, start, previous)
-        return split_table_of(self.data, tour, 0, start, previous, self.detours)
+        return split_table_of(self.data, tour, self.granular, start, previous, self.detours)
 
     def rows(self, cost: float, table) -> np.ndarray:
         return rows_of(self.data, cost, table)
@@ -152,10 +149,14 @@ def search(instance: Instance, data: SplitData, tour: np.ndarray, settings: Sett
     consider(tour, cost, always=True)  # the exact split may serve a tour that the search's split cannot
     if n < 2:
         return Outcome(plan, objective, best_cost, 0, trace, finished)
-    dist = flight_matrix(data.target_fly, data.rnp_target_fly, data.rnp_fly)
-    odds = np.asarray(s.ruin_odds, dtype=np.float64)
-    kernel = (dist, data.rnp_drive, data.on_path, data.is_rnp, data.neighbours, data.power, data.wait_power,
-              data.fixed_s, data.inv_rate, data.usable_j, data.first_usable_j)
+    odds = odds_array(s.odds)
+
+    def neighbour(candidate: np.ndarray, candidate_rows: np.ndarray, move_seed: int, most: int) -> np.ndarray:
+        return improve(tour=candidate, rows=candidate_rows, seed=move_seed, odds=odds, max_remove=most,
+                       blink=s.blink, penalty=s.penalty, n_near=s.neighbours, stop_fly=data.stop_fly,
+                       rnp_drive=data.rnp_drive, on_path=data.on_path, is_rnp=data.is_rnp,
+                       neighbours=data.neighbours, rule=data.rule_array)
+
     history = History(cost, s.shortest, s.longest, s.per_entry)
     pool = ElitePool(s.pool)
     cache = {tour.tobytes(): cost}
@@ -176,19 +177,17 @@ def search(instance: Instance, data: SplitData, tour: np.ndarray, settings: Sett
                 first, second = pool.parents(rng)
                 candidate = ordered_crossover(first, second, move_seed)
             else:
-                kicked = block_move(best_tour, best_rows, move_seed)
-                kicked_rows = pricer.rows(*pricer.table(kicked))
-                candidate = improve(kicked, kicked_rows, move_seed + 1, odds, kick_remove, s.blink, s.penalty,
-                                    s.neighbours, *kernel)
+                kicked = block_move(best_tour, best_rows, move_seed, odds)
+                candidate = neighbour(kicked, pricer.rows(*pricer.table(kicked)), move_seed + 1, kick_remove)
             cost, table = pricer.table(candidate)
             tour, rows = candidate, pricer.rows(cost, table)
             phase_tour, phase_cost = tour, cost
             history.reset(cost)
         elif cost >= INF or rng.random() < s.block_share:
             # (A tour with no feasible split has no sorties to work on: reorder it.)
-            candidate = block_move(tour, rows, move_seed)
+            candidate = block_move(tour, rows, move_seed, odds)
         else:
-            candidate = improve(tour, rows, move_seed, odds, s.max_remove, s.blink, s.penalty, s.neighbours, *kernel)
+            candidate = neighbour(tour, rows, move_seed, s.max_remove)
         key = candidate.tobytes()
         c, c_table = cache.get(key), None
         if c is None:

@@ -1,11 +1,12 @@
-"""The ``toursplit`` solver: a late-acceptance ruin-and-recreate search over giant tours.
+"""The ``toursplit`` solver: giant tours, an exact split into sorties, a late-acceptance local search.
 
 A solution is a giant tour: an order of the targets. Its cost is that of its optimal
-split (:mod:`.split`): the best cut into sorties with the best take-off/landing RNPs.
-Each iteration ruins and recreates the incumbent tour (:mod:`.recreate`) and prices the
-candidate by a split; late acceptance hill climbing (Burke & Bykov 2017) decides
-whether it becomes the incumbent. The best tour found is split once more, polished
-(:mod:`.polish`) and scored by the evaluator.
+split (:mod:`.split`): the best cut into sorties with the best take-off and landing RNPs
+(with many RNPs the search prices candidates with the granular split, :mod:`.granular`).
+The search (:mod:`.search`) improves the tour with sortie-level ruin, recreate and local
+search (:mod:`.localsearch`) and block moves (:mod:`.moves`), restarts from crossovers of
+an elite pool, and finishes every promising best tour with an exact split and a polish
+(:mod:`.polish`). The plan it returns is scored by the evaluator.
 """
 
 from __future__ import annotations
@@ -24,30 +25,42 @@ from coroute.solver import (
     SolveResult,
     SolverParameterError,
     StoppingCriterion,
-    TracePoint,
     check_number,
     check_parameters,
-    iteration_limit_of,
     time_limit_of,
 )
 
-from .data import INF, SplitData
-from .polish import polish
-from .recreate import DEFAULT_ODDS, MoveOdds, block_move, odds_array, ruin_recreate
-from .split import first_difference, rows_of, sorties_of, split, split_table_of
+from .data import SplitData
+from .moves import DEFAULT_ODDS, MoveOdds
+from .search import Settings, search
 
 NAME = "toursplit"
-#: Late-acceptance history: one entry per this many iterations of the budget, within bounds.
-_ITERATIONS_PER_ENTRY, _SHORTEST_HISTORY, _LONGEST_HISTORY = 20, 50, 1000
-#: Iterations timed before a time-limited run sizes its history.
-_PROBE_ITERATIONS = 20
 #: With ``detours=None``, the search splits with UGV detours while targets x RNPs^2 is at
 #: most this (U15G5: 475, on; U30G10: 3900, off): beyond, the time is better spent on iterations.
 _DETOUR_WORK = 2_000
-#: How many candidate splits are remembered (the cache only saves time, never changes a result).
-_CACHE_SIZE = 50_000
-#: The default stop: iteration-based, so a default run repeats exactly on any machine.
-DEFAULT_STOP = AnyOf(NoImprovement(4_000), IterationLimit(50_000))
+#: With ``granular=None``, the search prices candidates with the granular split, with this
+#: many RNPs per anchor, on missions with more RNPs than ``2 * _GRANULAR + 2`` (U30G10 on).
+_GRANULAR = 3
+#: The default stop: this many iterations without a new best per target, at most this
+#: many iterations per target (and never fewer than the floors).
+_STALL_PER_TARGET, _STALL_FLOOR = 250, 10_000
+_ITERATIONS_PER_TARGET, _ITERATIONS_FLOOR = 2_500, 100_000
+#: What :func:`solve` accepts besides ``instance``, ``seed`` and ``stop``.
+_PARAMETERS = ("initial_plan", "max_remove", "penalty", "blink", "history", "block_share", "restart_after",
+               "granular", "detours", "odds", "neighbours", "pool")
+
+
+def default_stop(instance: Instance) -> StoppingCriterion:
+    """The stop of ``solve(instance)``: iteration-based (a default run repeats on any machine), sized by the mission.
+
+    ``AnyOf(NoImprovement(max(10000, 250 n)), IterationLimit(max(100000, 2500 n)))`` for
+    ``n`` targets: the search stops once it has gone a long while, relative to the
+    mission, without a better plan (U15G5: 10,000 iterations, about 0.5 s; U75G25:
+    25,000; U300G28: 82,000).
+    """
+    n = sum(1 for t in instance.target_indices if t != instance.start_index)  # SplitData's targets
+    return AnyOf(NoImprovement(max(_STALL_FLOOR, _STALL_PER_TARGET * n)),
+                 IterationLimit(max(_ITERATIONS_FLOOR, _ITERATIONS_PER_TARGET * n)))
 
 
 def solve(
@@ -62,12 +75,14 @@ def solve(
     history: int | None = None,
     block_share: float = 0.3,
     restart_after: int = 1500,
-    granular: int = 0,
+    granular: int | None = None,
     detours: bool | None = None,
     odds: MoveOdds = DEFAULT_ODDS,
+    neighbours: int = 12,
+    pool: int = 8,
     **params,
 ) -> SolveResult:
-    """Plan ``instance`` with the tour-split ruin-and-recreate search.
+    """Plan ``instance`` with the tour-split local search.
 
     Parameters
     ----------
@@ -75,53 +90,58 @@ def solve(
         The mission.
     seed
         Seed of ``numpy.random.default_rng``; with an iteration-based ``stop`` the same
-        seed gives the same plan.
+        seed gives the same plan, and a later stop never a worse one.
     stop
-        When to stop; ``None`` means :data:`DEFAULT_STOP` (4,000 iterations without
-        a new best, at most 50,000): about 0.3 s of CPU on U15G5, 4 s on U45G15 and
-        20 s on U75G25.
+        When to stop; ``None`` means :func:`default_stop` of the instance.
     initial_plan
         A plan whose visiting order seeds the search (its missing targets are added by
         cheapest insertion); default: a nearest-neighbour tour from the start.
     max_remove
-        Most targets removed per ruin (default ``clip(n // 4, 4, 25)``).
+        Most targets removed per ruin (default ``clip(n // 4, 4, 10)`` of ``n`` targets).
     penalty
-        Weight on flight beyond one battery when reinserting (per second over).
+        Seconds of cost per second of flight beyond a sortie's battery, in recreate and
+        local search (so that a sortie may overfill and the split cut it).
     blink
-        Probability of skipping an insertion position (diversity).
+        Probability of skipping an insertion place (diversity).
     history
-        Late-acceptance history length. Default: one entry per 20 iterations of the
-        budget, between 50 and 1000: the ``IterationLimit`` in ``stop`` if any, else
-        1000; under a time limit, the iterations it affords, estimated after the first
-        20 (so short runs descend fast and long ones explore).
+        A fixed late-acceptance history length. Default: one that grows with the
+        iterations done (one entry per 20 of them, doubled when due, from 50 to 1000),
+        never with the budget.
     block_share
         Share of iterations that move or reverse whole runs of the tour
-        (:func:`.recreate.block_move`) instead of ruin and recreate.
+        (:func:`.moves.block_move`) instead of the sortie-level moves.
+    restart_after
+        After this many iterations without a new best (and every as many more), start a
+        new phase from a crossover of the elite pool or from the best tour kicked; 0
+        never restarts.
     granular
-        0 (default): the search prices candidates with the exact split. ``k > 0``: with
-        a granular split whose take-offs are restricted to the ``k`` RNPs nearest each
-        block's first target (an upper bound, ``m / k`` times faster: more iterations
-        on large ``m``); the best tour is split exactly at the end either way.
+        ``k > 0``: the search prices candidates with the granular split over the ``k``
+        RNPs nearest each cut's anchors (an upper bound on the exact split, far faster on
+        many RNPs); 0: with the exact split. ``None`` (default): 3 when the mission has
+        more than 8 RNPs, else 0. Finished plans are split exactly either way.
     detours
         Let the split send the UGV out of its way through one RNP target of a sortie
         (``start -> w -> end``) when that covers RNPs the UAV would otherwise fly to.
-        ``True``: in every split; ``False``: never (shortest UGV paths only); ``None``
-        (default): in the final split of the best tour always, and during the search
-        on small instances (targets x RNPs^2 <= 2000, e.g. U15G5 but not U30G10: on
-        larger ones the split's doubled cost buys fewer iterations than detours gain).
-    restart_after
-        After this many iterations without a new best (and every as many more), go
-        back to the best tour, kick it (a block move and a ruin of a third of the
-        targets) and restart the late-acceptance history there; 0 never restarts.
+        ``True``: in every exact split; ``False``: never (shortest UGV paths only);
+        ``None`` (default): in the finished plans always, and during the search on small
+        missions priced exactly (targets x RNPs^2 <= 2000: U15G5, the field and RARP
+        missions).
     odds
-        The odds of the moves' random choices (:class:`.recreate.MoveOdds`: which ruin
-        operator, which reinsertion order, where a block move cuts).
+        The odds of the moves' random choices (:class:`.moves.MoveOdds`: which ruin
+        operator, which reinsertion order, where a block move cuts); a mapping of some
+        of its fields is accepted.
+    neighbours
+        ``K`` of the granular neighbourhoods: the nearest targets each target is tried
+        next to, in recreate and local search.
+    pool
+        How many good, diverse tours the elite pool keeps for crossovers.
 
     Returns
     -------
     SolveResult
         Scored by :func:`coroute.evaluate`; ``info`` holds ``iterations``,
-        ``split_cost_s`` (the best tour's split) and ``polish_gain_s``.
+        ``split_cost_s`` (the search's price of its best tour, at least the plan's
+        mission time) and ``finished`` (how many tours were split exactly and polished).
 
     Raises
     ------
@@ -129,116 +149,47 @@ def solve(
         Naming a parameter it does not take, or a bad value of one above.
     """
     check_parameters(NAME, params, accepted=_PARAMETERS)
-    max_remove = None if max_remove is None else check_number(NAME, "max_remove", max_remove, minimum=1, integer=True)
-    history = None if history is None else check_number(NAME, "history", history, minimum=1, integer=True)
-    penalty = check_number(NAME, "penalty", penalty, minimum=0.0)
-    blink = check_number(NAME, "blink", blink, minimum=0.0, maximum=1.0)
-    block_share = check_number(NAME, "block_share", block_share, minimum=0.0, maximum=1.0)
-    restart_after = check_number(NAME, "restart_after", restart_after, minimum=0, integer=True)
-    granular = check_number(NAME, "granular", granular, minimum=0, integer=True)
-    if detours is not None and not isinstance(detours, bool):
-        raise SolverParameterError(NAME, "detours", f"must be true, false or None (got {detours!r})")
     if initial_plan is not None and not isinstance(initial_plan, Plan):
         raise SolverParameterError(NAME, "initial_plan", f"must be a Plan (got {type(initial_plan).__name__})")
-    odds = _checked_odds(odds)
-    clock = SearchClock(DEFAULT_STOP if stop is None else stop)
-    rng = np.random.default_rng(seed)
+    if detours is not None and not isinstance(detours, bool):
+        raise SolverParameterError(NAME, "detours", f"must be true, false or None (got {detours!r})")
     data = SplitData.of(instance)
-    n = data.n_targets
-    final_detours = detours is not False
-    detours = (n * len(data.rnps) ** 2 <= _DETOUR_WORK) if detours is None else detours
-    tour = _initial_tour(instance, data, initial_plan)
-    cost, table = split_table_of(data, tour, granular, detours=detours)
-    rows = rows_of(data, cost, table)
-    best_tour, best_cost, best_rows = tour, cost, rows
-    trace = [TracePoint(clock.elapsed_s, 0, cost)] if cost < INF else []
-    if n >= 2:
-        k_max = max_remove if max_remove is not None else int(np.clip(n // 4, 4, 25))
-        k_max = max(1, min(n, k_max))
-        length = history if history is not None else _history_for(iteration_limit_of(clock.stop))
-        late = np.full(max(1, length), cost)
-        sized = history is not None or time_limit_of(clock.stop) is None
-        moves = odds_array(odds)
-
-        def ruin(candidate, candidate_rows, move_seed, most):
-            return ruin_recreate(tour=candidate, rows=candidate_rows, seed=move_seed, max_remove=most, penalty=penalty,
-                                 blink=blink, odds=moves, target_fly=data.target_fly,
-                                 rnp_target_fly=data.rnp_target_fly, rnp_fly=data.rnp_fly, on_path=data.on_path,
-                                 neighbours=data.neighbours, rule=data.rule_array)
-
-        # Small tours come back often: remember the split costs of recent candidates.
-        cache = {tour.tobytes(): cost}
-        kick_remove = max(k_max, n // 3)
-
-        def price(candidate):
-            # The incumbent's split table is reused up to the first target where they differ.
-            return split_table_of(data, candidate, granular, first_difference(candidate, tour), table, detours)
-
-        while not clock.done():
-            move_seed = int(rng.integers(1, 2**63 - 1))
-            stale = clock.since_improvement
-            if restart_after and stale and stale % restart_after == 0:
-                # Stuck: restart from the best tour, kicked hard, with a fresh history.
-                candidate = block_move(best_tour, best_rows, move_seed, moves)
-                kicked_rows = split(data, candidate, granular, detours)[1]
-                candidate = ruin(candidate, kicked_rows, move_seed + 1, kick_remove)
-                cost, table = split_table_of(data, candidate, granular, detours=detours)
-                tour, rows = candidate, rows_of(data, cost, table)
-                late[:] = cost
-            elif rng.random() < block_share or cost >= INF:
-                # (An order with no feasible split has no sorties to ruin: reorder it.)
-                candidate = block_move(tour, rows, move_seed, moves)
-            else:
-                candidate = ruin(tour, rows, move_seed, k_max)
-            key = candidate.tobytes()
-            c, c_table = cache.get(key), None
-            if c is None:
-                c, c_table = price(candidate)
-                if len(cache) >= _CACHE_SIZE:
-                    cache.clear()
-                cache[key] = c
-            if not sized and clock.iterations == _PROBE_ITERATIONS:
-                # A time limit: size the history for the iterations that it affords.
-                per_iteration = clock.elapsed_s / _PROBE_ITERATIONS
-                affordable = (time_limit_of(clock.stop) - clock.elapsed_s) / max(per_iteration, 1e-9)
-                budget = iteration_limit_of(clock.stop)
-                late = np.full(_history_for(min(affordable, budget) if budget else affordable), cost)
-                sized = True
-            slot = clock.iterations % len(late)
-            if c < cost or c <= late[slot]:
-                if c_table is None:  # seen before: rebuild its table
-                    c, c_table = price(candidate)
-                tour, cost, table = candidate, c, c_table
-                rows = rows_of(data, cost, table)
-            if cost < late[slot]:
-                late[slot] = cost
-            improved = cost < best_cost * (1 - 1e-12)
-            if improved:
-                best_tour, best_cost, best_rows = tour, cost, rows
-                trace.append(TracePoint(clock.elapsed_s, clock.iterations + 1, cost))
-            clock.tick(improved)
-
-    plan, objective = None, math.inf
-    split_cost = best_cost
-    if best_cost < INF:
-        _, rows = split(data, best_tour, 0, final_detours)
-        sorties = sorties_of(data, best_tour, rows)
-        sorties, objective = polish(instance, sorties)
+    n, m = data.n_targets, len(data.rnps)
+    if max_remove is None:
+        max_remove = int(np.clip(n // 4, 4, 10))
+    else:
+        max_remove = check_number(NAME, "max_remove", max_remove, minimum=1, integer=True)
+    if granular is None:
+        granular = _GRANULAR if m > 2 * _GRANULAR + 2 else 0
+    else:
+        granular = check_number(NAME, "granular", granular, minimum=0, integer=True)
+    longest = None if history is None else check_number(NAME, "history", history, minimum=1, integer=True)
+    search_detours = (n * m ** 2 <= _DETOUR_WORK and not granular) if detours is None else detours
+    settings = Settings(
+        max_remove=max(1, min(n, max_remove)),
+        penalty=check_number(NAME, "penalty", penalty, minimum=0.0),
+        blink=check_number(NAME, "blink", blink, minimum=0.0, maximum=1.0),
+        neighbours=check_number(NAME, "neighbours", neighbours, minimum=1, integer=True),
+        odds=_checked_odds(odds),
+        block_share=check_number(NAME, "block_share", block_share, minimum=0.0, maximum=1.0),
+        restart_after=check_number(NAME, "restart_after", restart_after, minimum=0, integer=True),
+        pool=check_number(NAME, "pool", pool, minimum=2, integer=True),
+        granular=granular, detours=bool(search_detours), final_detours=detours is not False,
+        **({} if longest is None else {"shortest": longest, "longest": longest}),
+    )
+    clock = SearchClock(default_stop(instance) if stop is None else stop)
+    outcome = search(instance, data, _initial_tour(instance, data, initial_plan), settings,
+                     np.random.default_rng(seed), clock)
+    plan = None
+    if outcome.sorties is not None:
         ids = instance.ids
-        plan = Plan(tuple(Sortie(ids([s])[0], ids(v), ids([e])[0], ids(w)) for s, v, e, w in sorties))
-        if objective < best_cost * (1 - 1e-12):
-            trace.append(TracePoint(clock.elapsed_s, clock.iterations, objective))
+        plan = Plan(tuple(Sortie(ids([s])[0], ids(v), ids([e])[0], ids(w)) for s, v, e, w in outcome.sorties))
+    limit = time_limit_of(clock.stop)
     return SolveResult.of(
         instance, plan, solver=NAME, runtime_s=clock.elapsed_s, seed=seed,
-        timed_out=_hit_time_limit(clock), trace=trace,
-        info={"iterations": clock.iterations, "split_cost_s": split_cost,
-              "polish_gain_s": split_cost - objective if plan is not None else 0.0},
+        timed_out=limit is not None and clock.elapsed_s >= limit, trace=outcome.trace,
+        info={"iterations": outcome.iterations, "split_cost_s": outcome.split_cost_s, "finished": outcome.finished},
     )
-
-
-#: What :func:`solve` accepts besides ``instance``, ``seed`` and ``stop``.
-_PARAMETERS = ("initial_plan", "max_remove", "penalty", "blink", "history", "block_share", "restart_after",
-               "granular", "detours", "odds")
 
 
 def _checked_odds(odds) -> MoveOdds:
@@ -252,22 +203,12 @@ def _checked_odds(odds) -> MoveOdds:
         raise SolverParameterError(NAME, "odds", f"must be a MoveOdds (got {type(odds).__name__})")
     for name in MoveOdds._fields:
         check_number(NAME, f"odds.{name}", getattr(odds, name), minimum=0.0, maximum=1.0)
-    for a, b in (("random_ruin", "related_ruin"), ("far_first", "near_first")):
-        if getattr(odds, a) + getattr(odds, b) > 1.0:
-            raise SolverParameterError(NAME, f"odds.{b}", f"odds.{a} + odds.{b} must be at most 1 "
-                                                          f"(got {getattr(odds, a) + getattr(odds, b):g})")
+    for group in (("random_ruin", "related_ruin", "sortie_ruin"), ("far_first", "near_first")):
+        total = sum(getattr(odds, name) for name in group)
+        if total > 1.0:
+            raise SolverParameterError(NAME, f"odds.{group[-1]}", f"{' + '.join('odds.' + g for g in group)} "
+                                                                  f"must be at most 1 (got {total:g})")
     return MoveOdds(*(float(v) for v in odds))
-
-
-def _history_for(budget: float | None) -> int:
-    if budget is None:
-        return _LONGEST_HISTORY
-    return int(np.clip(budget // _ITERATIONS_PER_ENTRY, _SHORTEST_HISTORY, _LONGEST_HISTORY))
-
-
-def _hit_time_limit(clock: SearchClock) -> bool:
-    limit = time_limit_of(clock.stop)
-    return limit is not None and clock.elapsed_s >= limit
 
 
 def _initial_tour(instance: Instance, data: SplitData, plan: Plan | None) -> np.ndarray:

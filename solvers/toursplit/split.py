@@ -32,10 +32,8 @@ from coroute.tables import (
     sortie_energy_jit,
 )
 
-from .data import INF, SplitData
-
-#: Marks the "nothing flown yet" state (vehicles at the start, the start battery).
-_VIRGIN = -1
+from .data import INF, VIRGIN, SplitData, blank_table
+from .granular import granular_table
 
 
 class SplitTable(NamedTuple):
@@ -74,13 +72,12 @@ class SplitTable(NamedTuple):
 
 @njit
 def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, is_rnp, target_rnp, hop_closure,
-                first_reach, nearest_rnps, start_rnp, rule, granular, detours, reuse, previous):
+                first_reach, start_rnp, rule, detours, reuse, previous):
     """Fill the split table of ``tour`` (target positions); call it with keyword arguments.
 
     The arrays are :class:`.data.SplitData`'s of the same names (``start_rnp`` its
-    ``start``, ``rule`` its ``rule_array``). ``granular = k > 0`` restricts each block's
-    take-off and landing RNPs to the ``k`` nearest its first target (0: all of them);
-    ``detours`` lets the UGV drive through one RNP target of a block.
+    ``start``, ``rule`` its ``rule_array``). ``detours`` lets the UGV drive through one
+    RNP target of a block.
 
     ``reuse > 0`` reuses the table ``previous`` (the arrays of a :class:`SplitTable`, as
     a tuple) of a tour that agrees with ``tour`` on its first ``reuse`` targets: layers up
@@ -101,15 +98,7 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
     n = tour.shape[0]
     m = rnp_fly.shape[0]
     monotone = rules.wait_power_w <= rules.power_w
-    if granular >= m:
-        granular = 0
-    arrived = np.full((n + 1, m), INF)
-    departed = np.full((n + 1, m), INF)
-    from_i = np.full((n + 1, m), -1, dtype=np.int64)
-    from_r = np.full((n + 1, m), -1, dtype=np.int64)
-    from_w = np.full((n + 1, m), -1, dtype=np.int64)
-    moved_from = np.full((n + 1, m), -1, dtype=np.int64)
-    reach = np.full(n + 1, n + 1, dtype=np.int64)
+    arrived, departed, from_i, from_r, from_w, moved_from, reach = blank_table(n, m)
     if n == 0:
         return 0.0, (arrived, departed, from_i, from_r, from_w, moved_from, reach)
     # Detour variants of the block being scanned: waypoint, flight so far, last stop, alive.
@@ -144,19 +133,16 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
                         best, arg = c, q
                 departed[i, r] = best
                 moved_from[i, r] = arg
-        # Take-off and landing RNPs: all of them (exact), or the few nearest the block's
-        # first target (granular). Sources: those, plus (layer 0) the untouched start.
+        # Take-off RNPs: all of them, plus (layer 0) the untouched start.
         # (Virgin first, so that on ties no needless empty first sortie is flown.)
         first = tour[i]
-        n_ends = m if granular == 0 else granular
-        n_sources = n_ends + 1 if i == 0 else n_ends
+        n_sources = m + 1 if i == 0 else m
         for src in range(n_sources):
             virgin = i == 0 and src == 0
             if virgin:
-                r, base, budget, tag = start_rnp, 0.0, first_usable, _VIRGIN
+                r, base, budget, tag = start_rnp, 0.0, first_usable, VIRGIN
             else:
-                end = src - 1 if i == 0 else src
-                r = end if granular == 0 else nearest_rnps[first, end]
+                r = src - 1 if i == 0 else src
                 base, budget, tag = departed[i, r], usable, r
             if base >= INF:
                 continue
@@ -278,7 +264,7 @@ def table_rows(cost, arrived, from_i, from_r, from_w, moved_from, start_rnp, hop
     j = n
     while True:
         i, r = from_i[j, s], from_r[j, s]
-        if r == _VIRGIN:
+        if r == VIRGIN:
             rows[k, 0], rows[k, 1], rows[k, 2], rows[k, 3], rows[k, 4] = i, j, origin, s, from_w[j, s]
             k += 1
             break
@@ -314,19 +300,24 @@ def split_table_of(data: SplitData, tour: np.ndarray, granular: int = 0, start: 
                    previous: SplitTable | None = None, detours: bool = True) -> tuple[float, SplitTable]:
     """The split table of ``tour`` and its cost, reusing ``previous`` for the first ``start`` targets.
 
-    ``previous`` must be the table of a tour equal to ``tour`` on ``tour[:start]``, split
-    with the same ``granular`` and ``detours``. Reuse needs energy to grow with the
-    block (``P_wait <= P``); otherwise the table is filled from scratch.
+    ``granular = 0``: the exact split (:func:`split_table`, with UGV detours unless
+    ``detours`` is false); ``k > 0``: the granular split over the ``k`` RNPs nearest each
+    cut's anchors (:func:`.granular.granular_table`, no detours). ``previous`` must be the
+    table of a tour equal to ``tour`` on ``tour[:start]``, split the same way. Reuse needs
+    energy to grow with the block (``P_wait <= P``); otherwise the table is filled from
+    scratch.
     """
     d = data
     if previous is None or start <= 0 or d.rule.wait_power_w > d.rule.power_w:
         start, previous = 0, SplitTable.empty(len(d.rnps))
-    cost, table = split_table(
-        tour=np.ascontiguousarray(tour, dtype=np.int64), target_fly=d.target_fly, rnp_target_fly=d.rnp_target_fly,
-        rnp_fly=d.rnp_fly, rnp_drive=d.rnp_drive, on_path=d.on_path, is_rnp=d.is_rnp, target_rnp=d.target_rnp,
-        hop_closure=d.hop_closure, first_reach=d.first_reach, nearest_rnps=d.nearest_rnps, start_rnp=d.start,
-        rule=d.rule_array, granular=max(0, int(granular)), detours=bool(detours), reuse=start,
-        previous=tuple(previous))
+    common = dict(tour=np.ascontiguousarray(tour, dtype=np.int64), target_fly=d.target_fly,
+                  rnp_target_fly=d.rnp_target_fly, rnp_fly=d.rnp_fly, rnp_drive=d.rnp_drive, on_path=d.on_path,
+                  is_rnp=d.is_rnp, target_rnp=d.target_rnp, hop_closure=d.hop_closure, first_reach=d.first_reach,
+                  start_rnp=d.start, rule=d.rule_array, reuse=start, previous=tuple(previous))
+    if granular > 0:
+        cost, table = granular_table(nearest_rnps=d.nearest_rnps, granular=int(granular), **common)
+    else:
+        cost, table = split_table(detours=bool(detours), **common)
     return cost, SplitTable(*table)
 
 
@@ -340,10 +331,9 @@ def rows_of(data: SplitData, cost: float, table: SplitTable) -> np.ndarray:
 def split(data: SplitData, tour: np.ndarray, granular: int = 0, detours: bool = True) -> tuple[float, np.ndarray]:
     """The optimal split of ``tour`` (target positions): its mission time and sortie rows.
 
-    ``granular = k > 0`` restricts each block's take-off RNPs to the ``k`` nearest its
-    first target (repositioning stays unrestricted): an upper bound on the exact split,
-    about ``m / k`` times faster; ``0`` is exact. ``detours=False`` keeps the UGV on
-    shortest paths.
+    ``granular = k > 0`` keeps only the RNPs near each cut (:mod:`.granular`): an upper
+    bound on the exact split without detours, far faster with many RNPs; ``0`` is exact.
+    ``detours=False`` keeps the UGV on shortest paths (the granular split always does).
     """
     cost, table = split_table_of(data, tour, granular, detours=detours)
     return cost, rows_of(data, cost, table)
@@ -373,7 +363,10 @@ def sorties_of(data: SplitData, tour: np.ndarray, rows: np.ndarray) -> list[tupl
     return out
 
 
-def first_difference(a: np.ndarray, b: np.ndarray) -> int:
+@njit
+def first_difference(a, b):
     """The first position where two tours of equal length differ (their length if nowhere)."""
-    diff = np.flatnonzero(a != b)
-    return int(diff[0]) if diff.size else len(a)
+    for p in range(a.shape[0]):
+        if a[p] != b[p]:
+            return p
+    return a.shape[0]
