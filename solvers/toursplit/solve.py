@@ -204,10 +204,12 @@ def _checked_odds(odds) -> MoveOdds:
     for name in MoveOdds._fields:
         check_number(NAME, f"odds.{name}", getattr(odds, name), minimum=0.0, maximum=1.0)
     for group in (("random_ruin", "related_ruin", "sortie_ruin"), ("far_first", "near_first")):
-        total = sum(getattr(odds, name) for name in group)
-        if total > 1.0:
-            raise SolverParameterError(NAME, f"odds.{group[-1]}", f"{' + '.join('odds.' + g for g in group)} "
-                                                                  f"must be at most 1 (got {total:g})")
+        # Shares of one draw: name the first odds at which their sum passes 1.
+        shares = [getattr(odds, name) for name in group]
+        for k, name in enumerate(group):
+            if sum(shares[:k + 1]) > 1.0:
+                raise SolverParameterError(NAME, f"odds.{name}", f"{' + '.join('odds.' + g for g in group)} "
+                                                                 f"must be at most 1 (got {sum(shares):g})")
     return MoveOdds(*(float(v) for v in odds))
 
 
