@@ -29,9 +29,26 @@ import numpy as np
 import torch
 
 from coroute import Instance, Mission, Node
-from coroute.generate import KM_TO_MI, MILE_M, PAPER_AOI_RADIUS_KM, PAPER_RECHARGE, PAPER_UAV, PAPER_UGV, parse_size
+from coroute.generate import (
+    KM_TO_MI,
+    MILE_M,
+    PAPER_AOI_RADIUS_KM,
+    PAPER_RECHARGE,
+    PAPER_UAV,
+    PAPER_UGV,
+    paper_road_data,
+    parse_size,
+)
 from coroute.generate import paper as paper_instance
-from coroute.tables import ENERGY_TOLERANCE, Tables
+from coroute.tables import (
+    ENERGY_TOLERANCE,
+    SortieRule,
+    Tables,
+    flight_energy,
+    recharge_time,
+    sortie_energies,
+    within_budget,
+)
 
 DTYPE = torch.float64
 
@@ -54,12 +71,14 @@ class Batch:
         (both ends included).
     target
         ``[B, M]`` bool: nodes that must be covered (AOIs; RNPs too with ``rnp_targets``).
-    depot
-        ``[B]`` index (``< R``) of the depot.
-    power, wait_power, usable, first_usable, deficit, fixed, rate
-        ``[B]`` float64: ``P``, ``P_wait``, ``alpha E`` and the first sortie's budget (both
-        with the evaluator's tolerance), the start's energy deficit, recharge ``fixed_s`` and
-        ``rate_w`` (``inf`` for a fixed-time recharge).
+    start
+        ``[B]`` index (``< R``) of the start RNP, where sortie 1 takes off
+        (:attr:`coroute.Instance.start_index`; the depot unless the mission is under way).
+    rule
+        The :class:`coroute.tables.SortieRule` of each instance, every field a ``[B]`` float64
+        tensor: the environment applies the core's rules (:func:`coroute.tables.sortie_energies`,
+        :func:`~coroute.tables.flight_energy`, :func:`~coroute.tables.recharge_time`, the limits
+        with the evaluator's tolerance) to it.
     hop_ok
         ``[B, R, R]`` bool: an empty sortie ``s -> r`` fits a full battery.
     hop_dist
@@ -68,8 +87,13 @@ class Batch:
         ``[B, R, M]`` bool: one full-battery sortie from RNP ``r`` can fly over node ``j``.
     serve_rnp
         ``[B, R, R]`` bool: one full-battery empty hop from ``r`` covers RNP ``k`` by road.
+    nearest_rnp
+        ``[B, M]`` flight seconds from each node to its nearest RNP.
     node_map
         ``[B, M]`` int64: the coroute node index of each node (``-1`` when unknown).
+    paper_rnp, paper_aoi_m
+        Only in a :func:`paper_batch`: ``[B, G]`` the road indices of the RNPs and ``[B, U, 2]``
+        the AOI positions (metres), from which :func:`to_instances` rebuilds the instances.
     """
 
     features: torch.Tensor
@@ -77,19 +101,16 @@ class Batch:
     drive: torch.Tensor
     cover: torch.Tensor
     target: torch.Tensor
-    depot: torch.Tensor
-    power: torch.Tensor
-    wait_power: torch.Tensor
-    usable: torch.Tensor
-    first_usable: torch.Tensor
-    deficit: torch.Tensor
-    fixed: torch.Tensor
-    rate: torch.Tensor
+    start: torch.Tensor
+    rule: SortieRule
     hop_ok: torch.Tensor
     hop_dist: torch.Tensor
     serve_node: torch.Tensor
     serve_rnp: torch.Tensor
+    nearest_rnp: torch.Tensor
     node_map: torch.Tensor
+    paper_rnp: torch.Tensor | None = None
+    paper_aoi_m: torch.Tensor | None = None
 
     @property
     def size(self) -> int:
@@ -103,35 +124,95 @@ class Batch:
     def n_nodes(self) -> int:
         return self.fly.shape[1]
 
-    def energy(self, fly: torch.Tensor, drive: torch.Tensor) -> torch.Tensor:
-        """The evaluator's sortie energy ``P fly + P_wait max(0, drive - fly)``.
+    @property
+    def waits_free(self) -> bool:
+        """No instance of the batch spends energy waiting for the UGV (``P_wait = 0``, as on the paper family)."""
+        return bool((self.rule.wait_power_w == 0).all())
 
-        ``fly`` and ``drive`` broadcast against a leading batch dimension.
+    def rule_for(self, dims: int) -> SortieRule:
+        """:attr:`rule` with each field shaped ``[B, 1, ...]`` to broadcast against ``dims``-dimensional tensors."""
+        shape = (-1,) + (1,) * (dims - 1)
+        return SortieRule(*(t.view(shape) for t in self.rule))
+
+    def energy(self, fly: torch.Tensor, drive: torch.Tensor) -> torch.Tensor:
+        """The sortie energy (:func:`coroute.tables.sortie_energies`); ``fly``/``drive`` lead with the batch."""
+        return _sortie_energies(self.rule_for(max(fly.dim(), drive.dim())), fly, drive)
+
+    def flight_energy(self, fly: torch.Tensor) -> torch.Tensor:
+        """The energy of the flight alone, no wait (:func:`coroute.tables.flight_energy`)."""
+        return flight_energy(self.rule_for(fly.dim()), fly)
+
+    def recharge(self, refill: torch.Tensor) -> torch.Tensor:
+        """The recharge time that refills ``refill`` joules (:func:`coroute.tables.recharge_time`)."""
+        return recharge_time(self.rule_for(refill.dim()), refill)
+
+    def to_fields(self) -> dict:
+        """The batch's fields by name (its rule as a dict by field name), for :meth:`from_fields`."""
+        return {f.name: v._asdict() if isinstance(v := getattr(self, f.name), SortieRule) else v for f in fields(self)}
+
+    def _map(self, function) -> Batch:
+        """The batch with ``function`` applied to every tensor."""
+        def apply(value):
+            return SortieRule(*map(function, value)) if isinstance(value, SortieRule) else function(value)
+
+        return replace(self, **{f.name: apply(v) for f in fields(self) if (v := getattr(self, f.name)) is not None})
+
+    @classmethod
+    def from_fields(cls, state: dict) -> Batch:
+        """A batch from its fields (as :meth:`to_fields` gives them and training checkpoints store them).
+
+        Also reads the fields of batches saved before the core's rule record existed (``depot``
+        and seven scalar tensors instead of ``start`` and ``rule``, no ``nearest_rnp``), so that
+        training runs checkpointed then go on.
         """
-        shape = (-1,) + (1,) * (max(fly.dim(), drive.dim()) - 1)
-        return self.power.view(shape) * fly + self.wait_power.view(shape) * (drive - fly).clamp(min=0.0)
+        state = dict(state)
+        if isinstance(state.get("rule"), dict):
+            state["rule"] = SortieRule(**state["rule"])
+        elif "rule" not in state:
+            tolerance = 1 + ENERGY_TOLERANCE
+            limit, first_limit = state.pop("usable"), state.pop("first_usable")
+            state["rule"] = SortieRule(
+                power_w=state.pop("power"), wait_power_w=state.pop("wait_power"), fixed_s=state.pop("fixed"),
+                s_per_j=1.0 / state.pop("rate"), usable_j=limit / tolerance, first_usable_j=first_limit / tolerance,
+                first_deficit_j=state.pop("deficit"), limit_j=limit, first_limit_j=first_limit)
+            state["start"] = state.pop("depot")
+        if "nearest_rnp" not in state:
+            state["nearest_rnp"] = state["fly"][:, :, : state["drive"].shape[1]].min(dim=2).values
+        return cls(**state)
 
     def to(self, device) -> Batch:
         """The batch on ``device``."""
-        return replace(self, **{f.name: getattr(self, f.name).to(device) for f in fields(self)})
+        return self._map(lambda t: t.to(device))
 
     def repeat(self, times: int) -> Batch:
-        """Each instance repeated ``times`` times in a row (for sampling many rollouts)."""
-        return replace(self, **{f.name: getattr(self, f.name).repeat_interleave(times, dim=0) for f in fields(self)})
+        """Each instance repeated ``times`` times in a row (for sampling many rollouts).
+
+        A batch of one instance is expanded without copying (every row is a view of it).
+        """
+        if self.size == 1:
+            return self._map(lambda t: t.expand(times, *t.shape[1:]))
+        return self._map(lambda t: t.repeat_interleave(times, dim=0))
 
     def select(self, index) -> Batch:
         """The sub-batch of rows ``index``."""
-        return replace(self, **{f.name: getattr(self, f.name)[index] for f in fields(self)})
+        return self._map(lambda t: t[index])
 
 
-def _derive(fly, drive, cover, usable, power, wait_power, fixed, rate):
+def _sortie_energies(rule: SortieRule, fly: torch.Tensor, drive: torch.Tensor) -> torch.Tensor:
+    """:func:`coroute.tables.sortie_energies` on tensors, through numpy views of them (no copy on the CPU)."""
+    as_array = lambda t: t.detach().cpu().numpy()  # noqa: E731
+    energy = sortie_energies(SortieRule(*map(as_array, rule)), as_array(fly), as_array(drive))
+    return torch.from_numpy(np.asarray(energy, dtype=np.float64)).to(fly.device)
+
+
+def _derive(fly: torch.Tensor, drive: torch.Tensor, cover: torch.Tensor, rule: SortieRule):
     """Full-battery hop feasibility, hop distances and which targets each RNP can serve."""
     n_rnp = drive.shape[1]
-    power_, wait_ = power.view(-1, 1, 1), wait_power.view(-1, 1, 1)
+    rule3 = SortieRule(*(t.view(-1, 1, 1) for t in rule))
     fly_rr = fly[:, :n_rnp, :n_rnp]
-    hop_energy = power_ * fly_rr + wait_ * (drive - fly_rr).clamp(min=0.0)
-    hop_ok = hop_energy <= usable.view(-1, 1, 1)
-    hop_cost = torch.maximum(fly_rr, drive) + fixed.view(-1, 1, 1) + hop_energy / rate.view(-1, 1, 1)
+    hop_energy = _sortie_energies(rule3, fly_rr, drive)
+    hop_ok = within_budget(rule3, hop_energy)
+    hop_cost = torch.maximum(fly_rr, drive) + recharge_time(rule3, hop_energy)
     dist = torch.where(hop_ok, hop_cost, torch.full_like(hop_cost, math.inf))
     eye = torch.eye(n_rnp, dtype=torch.bool, device=fly.device).expand_as(dist)
     dist = torch.where(eye, torch.zeros_like(dist), dist)
@@ -139,9 +220,8 @@ def _derive(fly, drive, cover, usable, power, wait_power, fixed, rate):
         dist = torch.minimum(dist, dist[:, :, k : k + 1] + dist[:, k : k + 1, :])
     # Node j flown over from r: fly r -> j -> r', UGV r -> r'.
     via = fly[:, :n_rnp, :].unsqueeze(-1) + fly[:, :, :n_rnp].unsqueeze(1)  # [B, R, M, R']
-    road = drive.unsqueeze(2)  # [B, R, 1, R']
-    via_energy = power.view(-1, 1, 1, 1) * via + wait_power.view(-1, 1, 1, 1) * (road - via).clamp(min=0.0)
-    serve_node = (via_energy <= usable.view(-1, 1, 1, 1)).any(-1)
+    rule4 = SortieRule(*(t.view(-1, 1, 1, 1) for t in rule))
+    serve_node = within_budget(rule4, _sortie_energies(rule4, via, drive.unsqueeze(2))).any(-1)
     serve_rnp = (hop_ok.unsqueeze(-1) & cover).any(2)
     return hop_ok, dist, serve_node, serve_rnp
 
@@ -154,17 +234,16 @@ def _features(xy: torch.Tensor, n_rnp: int, range_m: torch.Tensor) -> torch.Tens
     return torch.cat([scaled, is_rnp], dim=-1).float()
 
 
-def _assemble(xy, fly, drive, cover, target, depot, power, wait_power, usable, first_usable, deficit,
-              fixed, rate, speed, node_map) -> Batch:
+def _assemble(xy, fly, drive, cover, target, start, rule: SortieRule, speed, node_map, paper_rnp=None,
+              paper_aoi_m=None) -> Batch:
     n_rnp = drive.shape[1]
-    usable_tol = usable * (1 + ENERGY_TOLERANCE)
-    hop_ok, dist, serve_node, serve_rnp = _derive(fly, drive, cover, usable_tol, power, wait_power, fixed, rate)
-    range_m = speed * usable / power
+    hop_ok, dist, serve_node, serve_rnp = _derive(fly, drive, cover, rule)
+    range_m = speed * rule.usable_j / rule.power_w  # a full battery's flight, in metres
     return Batch(
-        features=_features(xy, n_rnp, range_m), fly=fly, drive=drive, cover=cover, target=target, depot=depot,
-        power=power, wait_power=wait_power, usable=usable_tol, first_usable=first_usable * (1 + ENERGY_TOLERANCE),
-        deficit=deficit, fixed=fixed, rate=rate, hop_ok=hop_ok, hop_dist=dist, serve_node=serve_node,
-        serve_rnp=serve_rnp, node_map=node_map,
+        features=_features(xy, n_rnp, range_m), fly=fly, drive=drive, cover=cover, target=target, start=start,
+        rule=rule, hop_ok=hop_ok, hop_dist=dist, serve_node=serve_node, serve_rnp=serve_rnp,
+        nearest_rnp=fly[:, :, :n_rnp].min(dim=2).values, node_map=node_map, paper_rnp=paper_rnp,
+        paper_aoi_m=paper_aoi_m,
     )
 
 
@@ -185,9 +264,7 @@ def from_instances(instances, device="cpu") -> Batch:
     if len(sizes) != 1:
         raise ValueError(f"a batch needs instances of one size (got (RNPs, AOIs) in {sorted(sizes)})")
     n_rnp, _ = sizes.pop()
-    xy, fly, drive, cover, target, node_map = [], [], [], [], [], []
-    scalars = {k: [] for k in ("depot", "power", "wait_power", "usable", "first_usable", "deficit", "fixed",
-                               "rate", "speed")}
+    xy, fly, drive, cover, target, node_map, start, speed, rules = [], [], [], [], [], [], [], [], []
     for inst in instances:
         order = _order(inst)
         rnps = list(inst.rnp_indices)
@@ -196,27 +273,21 @@ def from_instances(instances, device="cpu") -> Batch:
         drive.append(inst.drive_m[np.ix_(rnps, rnps)] / inst.ugv.speed_mps)
         masks = Tables.of(inst).path_mask
         cover.append([[[bool(masks[s][r] >> k & 1) for k in rnps] for r in rnps] for s in rnps])
-        targets = set(inst.target_indices)
+        targets = set(inst.target_indices)  # the pending ones: served targets are not
         target.append([j in targets for j in order])
         node_map.append(order)
-        scalars["depot"].append(rnps.index(inst.depot_index))
-        scalars["power"].append(inst.uav.power_w)
-        scalars["wait_power"].append(inst.uav.wait_power_w)
-        scalars["usable"].append(inst.uav.usable_j)
-        scalars["first_usable"].append(inst.initial_usable_j)
-        scalars["deficit"].append(inst.initial_deficit_j)
-        scalars["fixed"].append(inst.recharge.fixed_s)
-        scalars["rate"].append(inst.recharge.rate_w)
-        scalars["speed"].append(inst.uav.speed_mps)
+        start.append(rnps.index(inst.start_index))
+        speed.append(inst.uav.speed_mps)
+        rules.append(SortieRule.of(inst))
     f64 = lambda v: torch.as_tensor(np.asarray(v, dtype=float), dtype=DTYPE, device=device)  # noqa: E731
     return _assemble(
         xy=f64(xy), fly=f64(fly), drive=f64(drive),
         cover=torch.as_tensor(np.asarray(cover, dtype=bool).reshape(len(instances), n_rnp, n_rnp, n_rnp),
                               device=device),
         target=torch.as_tensor(np.asarray(target, dtype=bool).reshape(len(instances), -1), device=device),
-        depot=torch.as_tensor(scalars.pop("depot"), dtype=torch.int64, device=device),
+        start=torch.as_tensor(start, dtype=torch.int64, device=device),
+        rule=SortieRule(*(f64(column) for column in zip(*rules, strict=True))), speed=f64(speed),
         node_map=torch.as_tensor(np.asarray(node_map, dtype=np.int64).reshape(len(instances), -1), device=device),
-        **{k: f64(v) for k, v in scalars.items()},
     )
 
 
@@ -233,9 +304,7 @@ class _PaperRoad:
 
 @lru_cache(maxsize=1)
 def _paper_road() -> _PaperRoad:
-    from coroute.generate import _paper_data  # the road's data files, read as the generator reads them
-
-    nodes_h, _, candidates, mandatory = _paper_data()
+    nodes_h, _, candidates, mandatory = paper_road_data()
     template = paper_instance(f"U1G{len(candidates)}", 0)
     road = [i for i in range(len(template.nodes)) if template.nodes[i].on_road]
     masks = Tables.of(template).path_mask
@@ -290,22 +359,25 @@ def paper_batch(size: str, count: int, generator: torch.Generator, device="cpu")
     target = torch.ones(count, n_rnp + n_aoi, dtype=torch.bool)
     full = lambda v: torch.full((count,), float(v), dtype=DTYPE)  # noqa: E731
     batch = _assemble(
-        xy=xy, fly=fly, drive=drive, cover=cover, target=target, depot=depot,
-        power=full(PAPER_UAV.power_w), wait_power=full(PAPER_UAV.wait_power_w), usable=full(PAPER_UAV.usable_j),
-        first_usable=full(PAPER_UAV.usable_j), deficit=full(0.0), fixed=full(PAPER_RECHARGE.fixed_s),
-        rate=full(PAPER_RECHARGE.rate_w), speed=full(PAPER_UAV.speed_mps),
+        xy=xy, fly=fly, drive=drive, cover=cover, target=target, start=depot, paper_rnp=rnp, paper_aoi_m=aoi_m,
+        rule=SortieRule(*map(full, SortieRule.of(road.template))), speed=full(PAPER_UAV.speed_mps),
         node_map=torch.full((count, n_rnp + n_aoi), -1, dtype=torch.int64),
     )
-    # Keep the road indices, so that the batch can be turned back into coroute instances.
-    object.__setattr__(batch, "_paper_rnp", rnp)
-    object.__setattr__(batch, "_paper_aoi_m", aoi_m)
     return batch.to(device) if str(device) != "cpu" else batch
 
 
 def to_instances(batch: Batch, name: str = "drl-paper") -> list[Instance]:
-    """The coroute instances of a :func:`paper_batch` (node ids as :func:`coroute.generate.paper` names them)."""
+    """The coroute instances of a :func:`paper_batch` (node ids as :func:`coroute.generate.paper` names them).
+
+    Raises
+    ------
+    ValueError
+        When ``batch`` was not drawn by :func:`paper_batch` (it lacks the road indices).
+    """
+    if batch.paper_rnp is None or batch.paper_aoi_m is None:
+        raise ValueError("to_instances needs a batch drawn by paper_batch (this one has no paper_rnp/paper_aoi_m)")
     road = _paper_road()
-    rnp_rows, aoi_rows = batch._paper_rnp.tolist(), batch._paper_aoi_m.tolist()
+    rnp_rows, aoi_rows = batch.paper_rnp.tolist(), batch.paper_aoi_m.tolist()
     template = road.template
     out = []
     for b, (rnps, aois) in enumerate(zip(rnp_rows, aoi_rows, strict=True)):
@@ -315,7 +387,7 @@ def to_instances(batch: Batch, name: str = "drl-paper") -> list[Instance]:
         ids = {template.nodes[k].id: nodes[k].id for k in range(len(nodes))}
         nodes += [Node(f"A{k}", "aoi", x, y) for k, (x, y) in enumerate(aois)]
         roads = tuple(type(r)(ids[r.a], ids[r.b], r.length_m) for r in template.roads)
-        depot = nodes[rnps[int(batch.depot[b])]].id
+        depot = nodes[rnps[int(batch.start[b])]].id
         out.append(Instance(tuple(nodes), roads, depot, PAPER_UAV, PAPER_UGV, PAPER_RECHARGE, rnp_targets=True,
                             mission=Mission(f"{name}-{b:04d}", "paper", None)))
     return out

@@ -9,9 +9,9 @@ RNP, the time so far). An action is a node of the :class:`~coroute_solvers.drl.b
   dearer than flying over it and on);
 - an **RNP** ``r``: land there, closing the sortie that took off at ``s``. The UGV drives
   ``s -> r`` on the shortest road path, covering every RNP on it. The sortie lasts
-  ``max(fly, drive)``, uses ``P fly + P_wait max(0, drive - fly)`` joules and is followed
-  by the recharge ``fixed + e / rate`` (the first one also refills a partial start's
-  deficit); the next sortie takes off at ``r`` with a full battery.
+  ``max(fly, drive)``, uses the energy of the core's rule (:func:`coroute.tables.sortie_energies`)
+  and is followed by its recharge (:func:`coroute.tables.recharge_time`; the first one also
+  refills a partial start's deficit); the next sortie takes off at ``r`` with a full battery.
 
 When every target is covered the open sortie (if any) lands at the RNP that ends it
 soonest (duration plus recharge), and the episode is over. The accumulated ``time`` is
@@ -84,20 +84,24 @@ class State:
 
 def energy_left(batch: Batch, state: State) -> torch.Tensor:
     """``[B]`` float32 ``(budget - P fly) / (alpha E)``: the normalised energy left in the sortie."""
-    return ((state.budget - batch.power * state.fly) / batch.usable).float()
+    return ((state.budget - batch.flight_energy(state.fly)) / batch.rule.limit_j).float()
 
 
 def reset(batch: Batch) -> State:
-    """The start of every episode: both vehicles at the depot, the UAV docked, the depot covered."""
+    """The start of every episode: both vehicles at the start RNP, the UAV docked with its start energy.
+
+    The start RNP is covered (and the targets served before the mission's state are not
+    targets of the batch at all).
+    """
     b, m = batch.size, batch.n_nodes
     rows = torch.arange(b, device=batch.fly.device)
     covered = torch.zeros(b, m, dtype=torch.bool, device=batch.fly.device)
-    covered[rows, batch.depot] = True
+    covered[rows, batch.start] = True
     zeros = torch.zeros(b, dtype=batch.fly.dtype, device=batch.fly.device)
     false = torch.zeros(b, dtype=torch.bool, device=batch.fly.device)
-    state = State(current=batch.depot.clone(), start=batch.depot.clone(), fly=zeros, budget=batch.first_usable.clone(),
-                  deficit=batch.deficit.clone(), covered=covered, empty=~false, time=zeros.clone(), done=false,
-                  failed=false.clone())
+    state = State(current=batch.start.clone(), start=batch.start.clone(), fly=zeros,
+                  budget=batch.rule.first_limit_j.clone(), deficit=batch.rule.first_deficit_j.clone(), covered=covered,
+                  empty=~false, time=zeros.clone(), done=false, failed=false.clone())
     return replace(state, done=_all_covered(batch, state))
 
 
@@ -115,6 +119,22 @@ def _landing(batch: Batch, state: State):
     return fly, drive, energy, energy <= state.budget.unsqueeze(1)
 
 
+def _closable_after(batch: Batch, state: State, drive: torch.Tensor, shortcut: bool) -> torch.Tensor:
+    """``[B, M]`` bool: after flying on to node ``j``, some RNP still closes the sortie within budget.
+
+    ``drive`` is ``[B, R]``, the UGV's road time from the sortie's start to each RNP. With
+    ``shortcut`` (no row spends energy waiting) the sortie's energy depends on its flight
+    alone and grows with it, and floating-point rounding keeps that order: some RNP closes it
+    exactly when the nearest one does, one ``[B, M]`` test instead of ``[B, M, R]``.
+    """
+    rows = torch.arange(batch.size, device=batch.fly.device)
+    to_node = state.fly.unsqueeze(1) + batch.fly[rows, state.current]  # [B, M]
+    if shortcut:
+        return batch.flight_energy(to_node + batch.nearest_rnp) <= state.budget.unsqueeze(1)
+    via = to_node.unsqueeze(2) + batch.fly[:, :, : batch.n_rnp]  # [B, M, R]
+    return (batch.energy(via, drive.unsqueeze(1)) <= state.budget.view(-1, 1, 1)).any(dim=2)
+
+
 def action_mask(batch: Batch, state: State) -> torch.Tensor:
     """``[B, M + R]`` bool: the allowed actions (all False for finished episodes). A pure function.
 
@@ -124,11 +144,8 @@ def action_mask(batch: Batch, state: State) -> torch.Tensor:
     rows = torch.arange(batch.size, device=batch.fly.device)
     n_rnp = batch.n_rnp
     _, drive, _, land_ok = _landing(batch, state)
-    # Flying over node j: afterwards some RNP must still close the sortie within budget.
-    via = (state.fly.unsqueeze(1) + batch.fly[rows, state.current]).unsqueeze(2) + batch.fly[:, :, :n_rnp]
-    via_ok = batch.energy(via, drive.unsqueeze(1)) <= state.budget.view(-1, 1, 1)
     uncovered = batch.target & ~state.covered
-    fly_ok = via_ok.any(dim=2) & uncovered  # [B, M]
+    fly_ok = _closable_after(batch, state, drive, shortcut=batch.waits_free) & uncovered  # [B, M]
     # Landings from an empty sortie must do something.
     open_rnp_targets = uncovered[:, :n_rnp]
     covers_new = (batch.cover[rows, state.start] & open_rnp_targets.unsqueeze(1)).any(dim=2)
@@ -139,7 +156,7 @@ def action_mask(batch: Batch, state: State) -> torch.Tensor:
     here = to_useful[rows, state.start]
     is_start = torch.nn.functional.one_hot(state.start, n_rnp).bool()
     reposition = (~fly_ok.any(dim=1)).unsqueeze(1) & (to_useful < here.unsqueeze(1)) & ~is_start
-    recharge = is_start & (state.budget < batch.usable).unsqueeze(1)
+    recharge = is_start & (state.budget < batch.rule.limit_j).unsqueeze(1)
     empty_ok = (land_ok & (covers_new | reposition) & ~is_start) | recharge
     land = torch.where(state.empty.unsqueeze(1), empty_ok, land_ok)
     # Flying over an RNP is offered only where landing there is not (else it would be a choice
@@ -155,17 +172,16 @@ def _land(batch: Batch, state: State, where: torch.Tensor, rnp: torch.Tensor) ->
     fly = state.fly + batch.fly[rows, state.current, rnp]
     drive = batch.drive[rows, state.start, rnp]
     energy = batch.energy(fly, drive)
-    duration = torch.maximum(fly, drive) + batch.fixed + (energy + state.deficit) / batch.rate
-    path = batch.cover[rows, state.start, rnp]  # [B, R]
-    covered = state.covered.clone()
-    covered[:, : batch.n_rnp] |= path & where.unsqueeze(1)
+    duration = torch.maximum(fly, drive) + batch.recharge(energy + state.deficit)
+    path = batch.cover[rows, state.start, rnp] & where.unsqueeze(1)  # [B, R]
+    covered = state.covered | torch.nn.functional.pad(path, (0, batch.n_nodes - batch.n_rnp))
     w = where
     return replace(
         state,
         current=torch.where(w, rnp, state.current),
         start=torch.where(w, rnp, state.start),
         fly=torch.where(w, torch.zeros_like(fly), state.fly),
-        budget=torch.where(w, batch.usable, state.budget),
+        budget=torch.where(w, batch.rule.limit_j, state.budget),
         deficit=torch.where(w, torch.zeros_like(state.deficit), state.deficit),
         covered=covered,
         empty=state.empty | w,
@@ -176,8 +192,7 @@ def _land(batch: Batch, state: State, where: torch.Tensor, rnp: torch.Tensor) ->
 def best_landing(batch: Batch, state: State) -> torch.Tensor:
     """``[B]`` the RNP that closes the open sortie soonest (duration + recharge) within budget."""
     fly, drive, energy, ok = _landing(batch, state)
-    recharge = batch.fixed.unsqueeze(1) + (energy + state.deficit.unsqueeze(1)) / batch.rate.unsqueeze(1)
-    cost = torch.maximum(fly, drive) + recharge
+    cost = torch.maximum(fly, drive) + batch.recharge(energy + state.deficit.unsqueeze(1))
     return torch.where(ok, cost, torch.full_like(cost, float("inf"))).argmin(dim=1)
 
 
@@ -195,14 +210,14 @@ def step(batch: Batch, state: State, action: torch.Tensor) -> tuple[State, torch
     # Visits: an AOI, or an RNP flown over (action M + k).
     node = torch.where(action >= batch.n_nodes, action - batch.n_nodes, action)
     leg = batch.fly[rows, state.current, node]
-    covered = state.covered.clone()
-    covered[rows[is_visit], node[is_visit]] = True
+    # Elementwise rather than indexed by is_visit: no data-dependent shapes (torch.compile traces it whole).
+    visited = (torch.arange(batch.n_nodes, device=node.device) == node.unsqueeze(1)) & is_visit.unsqueeze(1)
     state = replace(
         state,
         fly=torch.where(is_visit, state.fly + leg, state.fly),
         current=torch.where(is_visit, node, state.current),
         empty=state.empty & ~is_visit,
-        covered=covered,
+        covered=state.covered | visited,
     )
     # Landings chosen by the policy.
     state = _land(batch, state, is_land, action.clamp(max=n_rnp - 1))
