@@ -137,10 +137,11 @@ def pyvrp_plan(instance: Instance, seconds: float, seed: int) -> tuple[Plan | No
 
 
 def run(sizes, seeds, budgets, solvers, rerun: bool, csv: Path, lock: Path | None) -> None:
-    from coroute.solver import TimeLimit
+    from coroute.solver import IterationLimit, TimeLimit
     from coroute_solvers.toursplit import solve
 
-    solve(single_rnp(20, 0), seed=0, stop=TimeLimit(0.5))  # compile the kernels before any timed run
+    # Compile every kernel (restarts and crossovers included) before any timed run.
+    solve(single_rnp(20, 0), seed=0, stop=IterationLimit(300), restart_after=40)
     rows = {(r["instance"], r["budget_s"], r["solver"]): r for r in read_csv(csv)}
     tag, machine = commit(), machine_tag()
     for n in sizes:

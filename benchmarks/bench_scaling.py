@@ -17,8 +17,18 @@ run, so that timed jobs sharing the machine take turns run by run)::
     # the table: 10 instances per size at 1, 4 and 16 s, 5 at 64 s
     nice -n 5 python benchmarks/bench_scaling.py --first 10 --first-64 5 [--lock FILE]
 
+    # one run per instance at the longest budget, the shorter budgets read off its trace
+    nice -n 5 python benchmarks/bench_scaling.py --first 2 --first-64 2 --one-run [--lock FILE]
+
     # the summary alone
     python benchmarks/bench_scaling.py --summary-only
+
+``--one-run`` uses the anytime property of the search: its schedule does not depend on the
+budget, so the best plan a run holds at ``T`` seconds of its clock (its trace) is the plan
+that a run stopped by ``TimeLimit(T)`` on the same machine would return. Each instance is
+then run once, at the longest budget, and its rows for the shorter budgets are read off
+the trace (their ``iterations`` and it/s are the long run's rate times the budget); the
+rows say so in ``mode``. Separate runs (the default) also measure the machine's noise.
 
 Results: ``benchmarks/results/toursplit_scaling.csv`` (rows already there are skipped, so
 an interrupted run resumes) and ``benchmarks/results/toursplit_scaling.md``.
@@ -40,14 +50,16 @@ from statistics import mean
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import ROOT, finite_float, load_instance, machine_tag, read_csv, write_atomic, write_csv  # noqa: E402
-from bench_toursplit import references  # noqa: E402
+from bench_toursplit import references, warm_up  # noqa: E402
+
+from coroute.bench.best_known import read_best_known_dir  # noqa: E402
 
 RESULTS = ROOT / "benchmarks" / "results"
 CSV = RESULTS / "toursplit_scaling.csv"
 SIZES = ("U15G5", "U30G10", "U45G15", "U60G20", "U75G25", "U150G28", "U300G28")
 BUDGETS = (1.0, 4.0, 16.0, 64.0)
 FIELDS = ("label", "suite", "instance", "budget_s", "seed", "mission_time_s", "iterations", "runtime_s",
-          "iterations_per_s", "load1", "commit", "machine")
+          "iterations_per_s", "load1", "commit", "machine", "mode")
 
 
 @contextlib.contextmanager
@@ -77,38 +89,50 @@ def commit() -> str:
         return "unknown"
 
 
-def run(label: str, sizes, budgets, first: int, first_long: int, seed: int, csv: Path, lock: Path | None) -> None:
-    from coroute.generate import paper
-    from coroute.solver import IterationLimit, TimeLimit
+def run(label: str, sizes, budgets, first: int, first_long: int, seed: int, csv: Path, lock: Path | None,
+        one_run: bool = False) -> None:
+    from coroute.solver import TimeLimit
     from coroute_solvers.toursplit import solve
 
-    solve(paper("U15G5", 0), seed=0, stop=IterationLimit(5))  # compile the kernels before any timed run
+    warm_up()  # compile the kernels before any timed run
     rows = {(r["label"], r["instance"], r["budget_s"], r["seed"]): r for r in read_csv(csv)}
     tag, machine = commit(), machine_tag()
+    budgets = sorted(budgets)
     for size in sizes:
-        for budget in budgets:
-            count = first_long if budget >= 64 else first
-            for k in range(count):
-                instance = load_instance(size, k)
-                key = (label, instance.name, f"{budget:g}", str(seed))
-                if key in rows:
-                    continue
-                with turn(lock):
-                    load1 = os.getloadavg()[0]
-                    started = time.perf_counter()
-                    result = solve(instance, seed=seed, stop=TimeLimit(budget))
-                    runtime = time.perf_counter() - started
-                iterations = int(result.info.get("iterations", 0))
-                rows[key] = {
+        # One run per (instance, budget), or with one_run one per instance at the longest budget.
+        runs = [(k, [b]) for b in budgets for k in range(first_long if b >= 64 else first)]
+        if one_run:
+            runs = [(k, [b for b in budgets if k < (first_long if b >= 64 else first)])
+                    for k in range(max(first, first_long) if budgets else 0)]
+        for k, wanted in runs:
+            instance = load_instance(size, k)
+            wanted = [b for b in wanted if (label, instance.name, f"{b:g}", str(seed)) not in rows]
+            if not wanted:
+                continue
+            longest = max(wanted)
+            with turn(lock):
+                load1 = os.getloadavg()[0]
+                started = time.perf_counter()
+                result = solve(instance, seed=seed, stop=TimeLimit(longest))
+                runtime = time.perf_counter() - started
+            iterations = int(result.info.get("iterations", 0))
+            rate = iterations / max(result.runtime_s, 1e-9)
+            for budget in wanted:
+                if budget == longest:
+                    objective, done, mode = result.objective_s if result.feasible else math.inf, iterations, "run"
+                else:
+                    held = [p.objective_s for p in result.trace if p.elapsed_s <= budget]
+                    objective, done, mode = min(held, default=math.inf), int(rate * budget), f"trace of {longest:g} s"
+                rows[(label, instance.name, f"{budget:g}", str(seed))] = {
                     "label": label, "suite": size, "instance": instance.name, "budget_s": f"{budget:g}",
-                    "seed": seed, "mission_time_s": f"{result.objective_s:.3f}" if result.feasible else "",
-                    "iterations": iterations, "runtime_s": f"{runtime:.3f}",
-                    "iterations_per_s": f"{iterations / max(result.runtime_s, 1e-9):.1f}", "load1": f"{load1:.2f}",
-                    "commit": tag, "machine": machine,
+                    "seed": seed, "mission_time_s": f"{objective:.3f}" if objective < math.inf else "",
+                    "iterations": done, "runtime_s": f"{min(runtime, budget) if mode != 'run' else runtime:.3f}",
+                    "iterations_per_s": f"{rate:.1f}", "load1": f"{load1:.2f}",
+                    "commit": tag, "machine": machine, "mode": mode,
                 }
-                print(f"{label} {instance.name} {budget:g}s: {result.objective_s / 60:.2f} min, "
-                      f"{iterations} iterations, load {load1:.1f}", flush=True)
-                write_csv(csv, sorted(rows.values(), key=_order), FIELDS)
+                print(f"{label} {instance.name} {budget:g}s ({mode}): {objective / 60:.2f} min, "
+                      f"{done} iterations, load {load1:.1f}", flush=True)
+            write_csv(csv, sorted(rows.values(), key=_order), FIELDS)
 
 
 def _order(row: dict):
@@ -129,6 +153,9 @@ def summary(command: str, csv: Path) -> str:
                 best[name] = min(best[name], t)
         for name, t in optimum.items():
             best[name] = min(best[name], t)
+    for name, entry in read_best_known_dir(ROOT / "instances" / "best_known").items():
+        if finite_float(entry.get("mission_time_s")) is not None:
+            best[name] = min(best[name], float(entry["mission_time_s"]))
     for r in rows:
         best[r["instance"]] = min(best[r["instance"]], float(r["mission_time_s"]))
     lines = [
@@ -193,13 +220,15 @@ def main(argv=None) -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=CSV, help="the CSV; the summary goes beside it, as .md")
     parser.add_argument("--lock", type=Path, help="a lock file shared with other timed jobs: one run at a time")
+    parser.add_argument("--one-run", action="store_true",
+                        help="run each instance once, at the longest budget, and read the shorter ones off its trace")
     parser.add_argument("--summary-only", action="store_true")
     args = parser.parse_args(argv)
     command = "python benchmarks/bench_scaling.py " + " ".join(argv if argv is not None else sys.argv[1:])
     if not args.summary_only:
         label = args.label or f"toursplit@{commit()}"
         run(label, args.sizes.split(","), [float(b) for b in args.budgets.split(",")], args.first, args.first_64,
-            args.seed, args.out, args.lock)
+            args.seed, args.out, args.lock, args.one_run)
     text = summary(command, args.out)
     write_atomic(args.out.with_suffix(".md"), text)
     print(text)

@@ -94,18 +94,16 @@ def references(suite: str) -> tuple[dict[str, dict[str, float]], dict[str, float
                 optimum[name] = t
         if lb is not None:
             bound[name] = max(lb, bound.get(name, 0.0))
-    for path in sorted(BEST_KNOWN.glob("**/*.csv")):
-        for row in read_csv(path):
-            name = row.get("instance")
-            t, lb = finite_float(row.get("mission_time_s")), finite_float(row.get("lower_bound_s"))
-            if not name or (row.get("suite") not in (None, "", suite) and not name.startswith(suite)):
-                continue
-            if not name.startswith(suite):
-                continue
-            if lb is not None:
-                bound[name] = max(lb, bound.get(name, 0.0))
-                if t is not None and t - lb <= TOLERANCE * t:
-                    optimum[name] = t
+    from coroute.bench.best_known import read_best_known_dir
+
+    for name, entry in read_best_known_dir(BEST_KNOWN).items():
+        if not name.startswith(f"{suite}-"):
+            continue
+        t, lb = finite_float(entry.get("mission_time_s")), finite_float(entry.get("lower_bound_s"))
+        if lb is not None:
+            bound[name] = max(lb, bound.get(name, 0.0))
+            if t is not None and t - lb <= TOLERANCE * t:
+                optimum[name] = t
     return by_solver, optimum, bound
 
 
@@ -116,7 +114,9 @@ def warm_up() -> None:
     from coroute.solver import IterationLimit
     from coroute_solvers.toursplit import solve
 
-    solve(paper("U15G5", 0), seed=0, stop=IterationLimit(5))
+    # Every kernel: the exact split with detours (U15G5), the granular one (U30G10), restarts and crossovers.
+    for size in ("U15G5", "U30G10"):
+        solve(paper(size, 0), seed=0, stop=IterationLimit(300), restart_after=40)
 
 
 def run_suite(suite: str, first: int, stop_spec: str, seed: int) -> list[dict]:
