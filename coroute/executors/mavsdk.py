@@ -39,10 +39,10 @@ from types import SimpleNamespace
 
 from ..actions import EMERGENCY_LAND, LAND, MOVE, TAKEOFF, Action
 from ..live import Telemetry
-from ..mission.executor import ExecutionError
+from ..mission.executor import ActionProgress, ExecutionError
 from ..model import Frame
 from .arrival import ArrivalRule, bearing_deg, velocity_command
-from .tracking import MissionClock, Progress
+from .clock import MissionClock
 
 DEFAULT_ADDRESS = "udpin://0.0.0.0:14540"
 
@@ -113,7 +113,7 @@ class MavsdkExecutor:
         self._clock = MissionClock() if clock is None else None
         self.clock = clock or self._clock
         self._sleep, self._api = sleep, api
-        self.progress = Progress()
+        self.progress = ActionProgress()
         self.system = None
         self._position = None  # the latest telemetry.position() sample
         self._remaining_percent: float | None = None

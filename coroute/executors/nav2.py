@@ -34,9 +34,9 @@ from typing import Protocol
 from ..actions import ALLOW_LAND, ALLOW_TAKEOFF, MOVE, RECOVER, Action
 from ..io.coords import geodetic_of
 from ..live import Telemetry
-from ..mission.executor import ExecutionError
+from ..mission.executor import ActionProgress, ExecutionError
 from ..model import Frame
-from .tracking import MissionClock, Progress
+from .clock import MissionClock
 
 NAV2_MODES = ("gps", "map")
 #: action_msgs/GoalStatus values.
@@ -98,7 +98,7 @@ class Nav2Executor:
         self.port = port or RclpyNav2(node_name=node_name, fix_topic=fix_topic)
         self._clock = MissionClock() if clock is None else None
         self.clock = clock or self._clock
-        self.progress = Progress()
+        self.progress = ActionProgress()
         self._pose: tuple[float, float] | None = None  # map mode: the latest feedback pose
         self.feedback: dict = {}
 

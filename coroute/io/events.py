@@ -12,7 +12,7 @@
 
 Each event needs ``time_s`` and at least one of ``add`` and ``remove``. Inserted ids must be
 new; withdrawn ids must be AOIs of the mission (or inserted by an earlier event); every inserted
-AOI must be servable. :func:`read_events` gives :class:`coroute.live.TargetEvent` s in time order;
+AOI must be servable. :func:`read_events` gives :class:`coroute.sim.TargetEvent` s in time order;
 :func:`write_events` writes them back (atomically), and they read back equal.
 """
 
@@ -22,8 +22,8 @@ import os
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..live import TargetEvent, check_events
 from ..model import Instance, InstanceError, Node
+from ..sim.targets import TargetEvent, check_events
 from .atomic import atomic_write_text
 from .coords import geodetic_of
 from .emit import dump

@@ -54,6 +54,9 @@ simulated one does; hardware executors need neither):
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 from ..actions import Action
@@ -89,3 +92,37 @@ class Executor(Protocol):
 
     async def close(self) -> None:
         """Release the vehicle (stop streaming setpoints, disconnect)."""
+
+
+@dataclass
+class ActionProgress:
+    """The action under way and the highest ``ins_id`` completed.
+
+    What every executor's :class:`~coroute.live.Telemetry` reports (``ins_id``, ``completed``:
+    the completion flags the other vehicle waits on).
+    """
+
+    current: int | None = None
+    completed: int = 0
+
+    def begin(self, action: Action) -> None:
+        self.current = action.ins_id
+
+    def finish(self, action: Action) -> None:
+        self.current = None
+        self.completed = max(self.completed, action.ins_id)
+
+    def abandon(self) -> None:
+        """The running action was cancelled or failed: nothing is under way."""
+        self.current = None
+
+    @contextmanager
+    def track(self, action: Action) -> Iterator[None]:
+        """``with progress.track(action):`` -- under way inside, completed if the block ends normally."""
+        self.begin(action)
+        try:
+            yield
+        except BaseException:  # cancelled or failed: not completed, and nothing under way
+            self.abandon()
+            raise
+        self.finish(action)

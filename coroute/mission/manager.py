@@ -48,13 +48,14 @@ import numpy as np
 from ..actions import EMERGENCY_LAND, LAND, MOVE, RECOVER, TAKEOFF, ActionPlan, ActionPlans, plan_actions
 from ..io.atomic import atomic_write_bytes
 from ..io.live import dump_live_state
-from ..live import Airborne, Docked, Grounded, LiveState, TargetEvent, Telemetry, UGVState
+from ..live import Airborne, Docked, Grounded, LiveState, Telemetry, UGVState
 from ..model import InstanceError, Node
 from ..replanner import NoReplanner, Replan, Trigger, get_replanner
 from ..sim.disturbance import Disturbance
 from ..sim.output import json_ready, write_outputs
 from ..sim.planned import planned_mission_time
 from ..sim.result import TRACE_COLUMNS, SimResult, Trace
+from ..sim.targets import TargetEvent
 from ..solver import IterationLimit, TimeLimit, solve
 from .clock import MissionClock
 from .journal import JOURNAL_VERSION, Journal, read_journal

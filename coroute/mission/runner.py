@@ -14,9 +14,10 @@ import contextlib
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from ..live import LiveState, TargetEvent
+from ..live import LiveState
 from ..sim.disturbance import Disturbance
 from ..sim.result import SimResult
+from ..sim.targets import TargetEvent
 from ..sim.world import World
 from .agent import Agent, ExecutorFactory
 from .clock import MissionClock

@@ -38,12 +38,11 @@ import os
 from pathlib import Path
 
 from ..actions import ALLOW_LAND, ALLOW_TAKEOFF, EMERGENCY_LAND, LAND, MOVE, RECOVER, TAKEOFF, Action
-from ..executors.tracking import Progress
 from ..live import Docked, LiveState, Telemetry, UGVState
 from ..sim.vehicles import MODES, UAVModel, UGVModel
 from ..sim.world import World
 from .clock import MissionClock
-from .executor import ExecutionError
+from .executor import ActionProgress, ExecutionError
 from .roads import ugv_place
 
 #: Snapshots are written at most this often (mission seconds, and never more than 20 times a wall
@@ -82,7 +81,7 @@ class SimExecutor:
         self.world = world
         self.clock = clock
         self.snapshot = Path(snapshot) if snapshot is not None else None
-        self.progress = Progress()
+        self.progress = ActionProgress()
         self.model: UAVModel | UGVModel | None = None
         self.restored = False
         self._over: tuple[float, float] | None = None  # the point the UAV last arrived over (and held)

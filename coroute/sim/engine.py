@@ -44,13 +44,14 @@ from ..actions import (
     ActionPlans,
     plan_actions,
 )
-from ..live import Airborne, Docked, Grounded, LiveState, TargetEvent, check_events, is_target, mission_targets
+from ..live import Airborne, Docked, Grounded, LiveState, is_target, mission_targets
 from ..model import Instance, InstanceError
 from ..replanner import NoReplanner, Replan, Replanner, Trigger, get_replanner
 from ..tables import ENERGY_TOLERANCE, SortieRule, recharge_time, sortie_energy
 from .disturbance import Disturbance, resolve_disturbance
 from .planned import planned_mission_time, planned_sortie
 from .result import ActionRecord, MissionEvent, SimResult, SortieRecord
+from .targets import TargetEvent, check_events
 from .telemetry import TelemetryStream
 from .triggers import TriggerRules
 from .vehicles import UAVModel, UGVModel
