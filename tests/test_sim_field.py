@@ -11,7 +11,9 @@ from coroute import solve
 from coroute.actions import plan_actions
 from coroute.io import read_state
 from coroute.io.events import read_events
+from coroute.cli import main
 from coroute.sim import Resolve, simulate
+from coroute.sim.output import read_result, write_outputs
 
 FIELD = Path(__file__).resolve().parents[1] / "instances" / "field"
 
@@ -23,10 +25,17 @@ def field():
     return instance, plan, read_events(FIELD / "field-0000.events.yaml", instance)
 
 
-def test_every_aoi_inserted_ones_included_is_served(field):
+@pytest.fixture(scope="module")
+def dynamic(field):
+    """The dynamic mission re-solved with a margin (energy share 0.85), seed 0."""
     instance, plan, events = field
-    r = simulate(instance, plan_actions(instance, plan.plan), seed=0, disturbance="paper", events=events,
-                 resolve=Resolve("toursplit", energy_share=0.85))
+    return simulate(instance, plan_actions(instance, plan.plan), seed=0, disturbance="paper", events=events,
+                    resolve=Resolve("toursplit", energy_share=0.85))
+
+
+def test_every_aoi_inserted_ones_included_is_served(field, dynamic):
+    instance, plan, events = field
+    r = dynamic
     assert r.outcome == "completed" and r.pending == ()
     assert r.inserted == ("A6", "A7")
     assert sorted(r.served) == sorted(f"A{k}" for k in range(8)) and len(set(r.served)) == len(r.served)
@@ -40,6 +49,21 @@ def test_every_aoi_inserted_ones_included_is_served(field):
     for vehicle_plan in (r.executed.uav, r.executed.ugv):
         ids = [a.ins_id for a in vehicle_plan]
         assert ids == sorted(set(ids))
+
+
+def test_the_outputs_read_back_with_the_inserted_aois(field, dynamic, tmp_path, capsys):
+    """The executed plans visit A6 and A7, which the state file does not hold: the outputs carry
+    their positions, so that read_result and ``coroute plot --execution`` work from the state file."""
+    instance = field[0]
+    paths = write_outputs(dynamic, tmp_path)
+    back = read_result(paths["json"], instance)
+    assert back.final_instance.nodes == dynamic.final_instance.nodes
+    assert {"A6", "A7"} <= {a.node for a in back.executed.uav}
+    assert back.executed == dynamic.executed and back.sorties == dynamic.sorties
+    png = tmp_path / "timeline.png"
+    assert main(["plot", str(FIELD / "field-0000.yaml"), "--execution", str(paths["json"]), "--figure", "timeline",
+                 "--out", str(png)]) == 0, capsys.readouterr().err
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_energy_share_is_a_share():

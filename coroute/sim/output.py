@@ -26,7 +26,7 @@ import numpy as np
 
 from ..io.actions import read_typed_action_plans, write_typed_action_plans
 from ..io.atomic import atomic_write_text
-from ..model import Instance
+from ..model import Instance, Node
 from .disturbance import Disturbance
 from .result import TRACE_COLUMNS, ActionRecord, MissionEvent, SimResult, SortieRecord, Trace
 
@@ -91,13 +91,16 @@ def _cell(value) -> str:
 def read_result(json_path: str | os.PathLike, instance: Instance) -> SimResult:
     """Read the files of :func:`write_outputs` back, from the path of their ``.sim.json``.
 
-    ``instance`` is the mission as it started (the state file); AOIs inserted during the run
-    are named in the result but keep no position here.
+    ``instance`` is the mission as it started (the state file); the result's
+    ``final_instance`` is that mission as it ended: without the AOIs withdrawn while pending,
+    with the AOIs inserted during the run (their positions are in the ``.sim.json``), so that
+    the executed action plans, which visit them, read back.
     """
     json_path = Path(json_path)
     name = json_path.name.removesuffix(".sim.json")
     paths = output_paths(json_path.parent, name)
     doc = json.loads(json_path.read_text(encoding="utf-8"))
+    instance = _final_instance(instance, doc)
     sorties = tuple(SortieRecord(**{k: (math.nan if v is None and k in _FLOAT_SORTIE else
                                         tuple(v) if k == "replan_phases" else v) for k, v in s.items()})
                     for s in doc["sorties"])
@@ -114,6 +117,16 @@ def read_result(json_path: str | os.PathLike, instance: Instance) -> SimResult:
         sorties=sorties, actions=actions, events=events, trace=trace, executed=executed, final_instance=instance,
         seed=doc["seed"], disturbance=Disturbance(**doc["disturbance"]), replanner=doc["replanner"],
         resolver=doc["resolver"])
+
+
+def _final_instance(instance: Instance, doc: dict) -> Instance:
+    """The mission as it ended: the simulator appends inserted AOIs, in order, after the nodes kept."""
+    withdrawn = set(doc["withdrawn"])
+    added = tuple(Node(a["id"], "aoi", a["x"], a["y"]) for a in doc.get("inserted_aois", ())
+                  if a["id"] not in instance.index)  # none when given the mission as it ended
+    if not (withdrawn & set(instance.index)) and not added:
+        return instance
+    return instance.replace(nodes=tuple(n for n in instance.nodes if n.id not in withdrawn) + added)
 
 
 _FLOAT_SORTIE = {f.name for f in fields(SortieRecord) if f.type in ("float", float)}

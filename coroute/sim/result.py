@@ -233,6 +233,15 @@ class SimResult:
         """True when the UAV was lost."""
         return self.outcome == "failed"
 
+    def inserted_aois(self) -> list[dict]:
+        """The inserted AOIs still in the mission at its end, ``{"id", "x", "y"}`` in local metres.
+
+        With them, and the withdrawn ids, the mission as it ended can be rebuilt from the
+        mission as it started (:func:`coroute.sim.output.read_result` does).
+        """
+        inserted = set(self.inserted)
+        return [{"id": n.id, "x": n.x, "y": n.y} for n in self.final_instance.nodes if n.id in inserted]
+
     def to_dict(self) -> dict:
         """The JSON summary: times, accounts, sorties, events (see ``docs/execution.md``)."""
         return {
@@ -245,6 +254,7 @@ class SimResult:
             "pending": list(self.pending),
             "inserted": list(self.inserted),
             "withdrawn": list(self.withdrawn),
+            "inserted_aois": self.inserted_aois(),
             "sorties": [asdict(s) for s in self.sorties],
             "violations": sum(s.violated for s in self.sorties),
             "events": [e.to_dict() for e in self.events],
