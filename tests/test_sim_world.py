@@ -69,3 +69,28 @@ def test_cells_index_times():
     assert w.cell(2.9999999999999996) == 6  # rounding just below a boundary lands on it
     with pytest.raises(TypeError):
         World(Disturbance(), seed=1.5)
+
+
+def test_the_recursion_is_lfilters_bit_for_bit():
+    """The values are those of scipy.signal.lfilter, which the world used before, to the last bit
+    (so recorded study rows do not move), over several chunks and both starts."""
+    from scipy.signal import lfilter
+
+    for seed, (sigma, tau, step, dim) in enumerate([(2.0, 5.0, 0.1, 2), (0.7, 0.05, 0.1, 1), (3.0, 40.0, 0.25, 2)]):
+        gm = GaussMarkov(np.random.default_rng(seed), sigma, tau, step, dim)
+        got = gm.cells(0, 2 * CHUNK)
+        w = np.random.default_rng(seed).standard_normal((2 * CHUNK, dim))  # the same draws, chunk by chunk
+        first = sigma * w[0]
+        rest, _ = lfilter([gm.q], [1.0, -gm.phi], w[1:], axis=0, zi=(gm.phi * first)[None, :])
+        want = np.vstack([first[None, :], rest])
+        assert np.array_equal(got.view(np.int64), want.view(np.int64))
+
+
+def test_importing_the_simulator_leaves_scipy_signal_out():
+    """scipy.signal pulls in scipy.stats: seconds of start-up for every agent process."""
+    import subprocess
+    import sys
+
+    code = "import sys, coroute.sim; print('scipy.signal' in sys.modules, 'scipy.stats' in sys.modules)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True)
+    assert done.stdout.split() == ["False", "False"]

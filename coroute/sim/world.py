@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.signal import lfilter
 
 from .disturbance import UGV_SPEED_FLOOR, Disturbance
 
@@ -79,17 +78,35 @@ class GaussMarkov:
         w = self.rng.standard_normal((CHUNK, self.dim))
         if self._size == 0:
             first = self.sigma * w[0]
-            rest, _ = lfilter([self.q], [1.0, -self.phi], w[1:], axis=0, zi=(self.phi * first)[None, :])
-            chunk = np.vstack([first[None, :], rest])
+            chunk = np.vstack([first[None, :], _recursion(self.phi, self.q, first, w[1:])])
         else:
-            last = self._buffer[self._size - 1]
-            chunk, _ = lfilter([self.q], [1.0, -self.phi], w, axis=0, zi=(self.phi * last)[None, :])
+            chunk = _recursion(self.phi, self.q, self._buffer[self._size - 1], w)
         if self._size + CHUNK > len(self._buffer):
             grown = np.empty((max(2 * len(self._buffer), self._size + CHUNK), self.dim))
             grown[:self._size] = self._buffer[:self._size]
             self._buffer = grown
         self._buffer[self._size:self._size + CHUNK] = chunk
         self._size += CHUNK
+
+
+def _recursion(phi: float, q: float, before: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """``x_k = phi x_{k-1} + q w_k`` for each row of ``w``, from ``x_{-1} = before`` (one per column).
+
+    A plain loop over Python floats (IEEE doubles, no fused multiply-add), which gives the values
+    of ``scipy.signal.lfilter([q], [1, -phi], w, zi=phi * before)`` bit for bit at a few
+    milliseconds a chunk, without importing scipy.signal (and scipy.stats with it: seconds of
+    start-up for every process that simulates). A closed form (powers of ``phi``) would round
+    differently.
+    """
+    out = np.empty_like(w)
+    for j in range(w.shape[1]):
+        x = float(before[j])
+        column = []
+        for wk in w[:, j].tolist():
+            x = phi * x + q * wk
+            column.append(x)
+        out[:, j] = column
+    return out
 
 
 class World:
