@@ -321,6 +321,34 @@ class LiveState:
         agents = Agents(self.uav.node, self.uav.node, "docked", min(self.uav.energy_j, self.instance.uav.battery_j))
         return self.instance.replace(agents=agents, served=tuple(sorted(self.served)))
 
+    def resolve_instance(self, energy_share: float = 1.0) -> Instance:
+        """The instance a re-solve mid-mission plans on: :meth:`planning_instance`, adjusted.
+
+        What the simulator and the mission manager both solve when they re-plan the pending
+        targets from a docked UAV (receding horizon, inserted targets).
+
+        Parameters
+        ----------
+        energy_share
+            The re-planned sorties may use this share of the usable energy ``alpha * E``
+            (the instance's safety factor is scaled by it; 1 leaves it as it is).
+
+        Raises
+        ------
+        InstanceError
+            As :meth:`planning_instance`.
+        """
+        instance = self.planning_instance()
+        # The depot becomes the start (where the UAV is docked), because the DRL solver still plans
+        # from the depot rather than from Instance.start (being fixed on its own branch); the home
+        # RNP plays no other part in the model (plans end anywhere). Drop this line once every
+        # registered solver plans from Instance.start.
+        instance = instance.replace(depot=instance.start)
+        if energy_share != 1.0:
+            uav = replace(instance.uav, safety_factor=instance.uav.safety_factor * energy_share)
+            instance = instance.replace(uav=uav)
+        return instance
+
     # ------------------------------------------------------------------ updates
     def replace(self, **changes) -> LiveState:
         """A validated copy with some fields changed."""

@@ -104,6 +104,26 @@ class Replan:
     info: dict[str, Any] = field(default_factory=dict, compare=False)
 
 
+def trigger_info(replanner: Replanner, trigger: Trigger, **extra) -> dict:
+    """What a mission's event log records of a trigger: the replanner asked, how late the action was.
+
+    The simulator and the mission manager log the same fields (``docs/execution.md``).
+    """
+    info: dict = {"replanner": replanner.name, **extra}
+    if trigger.lateness_s:
+        info["lateness_s"] = trigger.lateness_s
+    return info
+
+
+def answer_info(answer: Replan) -> dict:
+    """What a mission's event log records of a replanner's answer (after :func:`trigger_info`)."""
+    info = {"changed": bool(answer.changed), "phase": answer.phase, "rendezvous": answer.rendezvous,
+            "trimmed": list(answer.trimmed), "emergency": bool(answer.emergency)}
+    if answer.info:
+        info["replan_info"] = answer.info
+    return info
+
+
 class Replanner(Protocol):
     """What a replanner is (see the module docstring)."""
 

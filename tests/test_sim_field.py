@@ -9,9 +9,9 @@ import pytest
 
 from coroute import solve
 from coroute.actions import plan_actions
+from coroute.cli import main
 from coroute.io import read_state
 from coroute.io.events import read_events
-from coroute.cli import main
 from coroute.sim import Resolve, simulate
 from coroute.sim.output import read_result, write_outputs
 

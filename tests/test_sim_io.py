@@ -230,7 +230,7 @@ def _nan_free(expected, got):
 def _json_events(events):
     import json
 
-    from coroute.sim.output import json_ready
+    from coroute.json_ready import json_ready
 
     for e in events:
         d = json.loads(json.dumps(json_ready(e.to_dict())))

@@ -28,6 +28,8 @@ import sys
 import time
 from pathlib import Path
 
+from .. import argtypes
+
 EXIT_INCOMPLETE = 1
 DEFAULT_PORT = 47800
 
@@ -65,27 +67,13 @@ def register(sub, *, params_from, user_error) -> None:
     ag.add_argument("--vehicle-state", metavar="FILE",
                     help="sim: keep the simulated vehicle's state here, so that a restarted agent finds it")
     ag.add_argument("--completions-log", metavar="FILE", help="append every completion to FILE (JSON lines)")
-    ag.add_argument("--connect-timeout", type=_positive, default=30.0, metavar="SEC",
+    ag.add_argument("--connect-timeout", type=argtypes.positive, default=30.0, metavar="SEC",
                     help="give up when no manager answers within SEC wall seconds (default 30)")
     _fault_arguments(ag)
     ag.set_defaults(func=lambda args: _cmd_agent(args, user_error))
 
 
 # --------------------------------------------------------------------- arguments
-def _positive(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(text)
-    return value
-
-
-def _non_negative(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value) or value < 0:
-        raise ValueError(text)
-    return value
-
-
 def _probability(text: str) -> float:
     value = float(text)
     if not 0.0 <= value < 1.0:
@@ -98,29 +86,29 @@ def _planning_arguments(p) -> None:
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--solver", help="registered solver of the first plan and the re-solves (default: the best)")
     p.add_argument("--iterations", type=int, metavar="N", help="the solver's iteration budget (reproducible)")
-    p.add_argument("--time-limit", type=_positive, metavar="SEC", help="the solver's time budget")
+    p.add_argument("--time-limit", type=argtypes.positive, metavar="SEC", help="the solver's time budget")
     p.add_argument("--param", action="append", metavar="KEY=VALUE", help="a solver parameter")
     p.add_argument("--seed", type=int, default=0, help="seeds the solver and the simulated world (default 0)")
     p.add_argument("--replanner", default="none",
                    help="registered replanner called at each deviation (default: none); 'resolve' re-solves "
                         "the pending targets at every rendezvous")
     p.add_argument("--replanner-param", action="append", metavar="KEY=VALUE", help="a replanner parameter")
-    p.add_argument("--energy-share", type=_positive, default=1.0, metavar="F",
+    p.add_argument("--energy-share", type=argtypes.positive, default=1.0, metavar="F",
                    help="re-solved sorties plan to this share of the usable energy (default 1)")
     p.add_argument("--disturbance", default="none", metavar="none|paper|FILE",
                    help="the simulated agents' world (default: none)")
     p.add_argument("--events", metavar="FILE", help="AOIs inserted or withdrawn mid-mission (an events file)")
-    p.add_argument("--time-scale", type=_positive, default=1.0, metavar="K",
+    p.add_argument("--time-scale", type=argtypes.positive, default=1.0, metavar="K",
                    help="mission seconds per wall second (default 1; e.g. 50)")
-    p.add_argument("--late-tolerance", type=_non_negative, default=1.0, metavar="SEC",
+    p.add_argument("--late-tolerance", type=argtypes.non_negative, default=1.0, metavar="SEC",
                    help="a move ending this late fires 'late' (default 1)")
-    p.add_argument("--missed-tolerance", type=_non_negative, default=5.0, metavar="SEC",
+    p.add_argument("--missed-tolerance", type=argtypes.non_negative, default=5.0, metavar="SEC",
                    help="a move still under way this long after it was due fires 'missed_waypoint' (default 5)")
-    p.add_argument("--telemetry-period", type=_positive, default=0.5, metavar="SEC",
+    p.add_argument("--telemetry-period", type=argtypes.positive, default=0.5, metavar="SEC",
                    help="the agents' telemetry period, mission seconds (default 0.5)")
-    p.add_argument("--mission-timeout", type=_positive, default=7200.0, metavar="SEC",
+    p.add_argument("--mission-timeout", type=argtypes.positive, default=7200.0, metavar="SEC",
                    help="end the mission (pending) at this mission time (default 7200)")
-    p.add_argument("--connect-timeout", type=_positive, default=30.0, metavar="SEC",
+    p.add_argument("--connect-timeout", type=argtypes.positive, default=30.0, metavar="SEC",
                    help="wall seconds to wait for both agents (default 30)")
 
 
@@ -130,7 +118,7 @@ def _web_arguments(p) -> None:
                    help="the live view's address (default 127.0.0.1)")
     p.add_argument("--allow-remote", action="store_true", help="let the live view listen on a non-loopback address")
     p.add_argument("--no-web", action="store_true", help="no live web view")
-    p.add_argument("--web-linger", type=_non_negative, default=0.0, metavar="SEC",
+    p.add_argument("--web-linger", type=argtypes.non_negative, default=0.0, metavar="SEC",
                    help="keep the live view up SEC wall seconds after the mission ends (default 0)")
 
 
@@ -140,7 +128,8 @@ def _fault_arguments(p) -> None:
     g.add_argument("--duplicate", type=_probability, default=0.0, metavar="P", help="send it twice with probability P")
     g.add_argument("--reorder", type=_probability, default=0.0, metavar="P",
                    help="hold it back with probability P, so that later ones overtake it")
-    g.add_argument("--delay", type=_non_negative, default=0.0, metavar="SEC", help="deliver every datagram SEC late")
+    g.add_argument("--delay", type=argtypes.non_negative, default=0.0, metavar="SEC",
+                   help="deliver every datagram SEC late")
     g.add_argument("--fault-seed", type=int, help="seed of the fault draws")
 
 

@@ -18,7 +18,7 @@ import json
 import os
 from pathlib import Path
 
-from ..sim.output import json_ready
+from ..json_ready import json_ready
 
 JOURNAL_VERSION = 1
 

@@ -48,14 +48,16 @@ import numpy as np
 from ..actions import EMERGENCY_LAND, LAND, MOVE, RECOVER, TAKEOFF, ActionPlan, ActionPlans, plan_actions
 from ..io.atomic import atomic_write_bytes
 from ..io.live import dump_live_state
+from ..json_ready import json_ready
 from ..live import Airborne, Docked, Grounded, LiveState, Telemetry, UGVState
 from ..model import InstanceError, Node
-from ..replanner import NoReplanner, Replan, Trigger, get_replanner
+from ..replanner import NoReplanner, Replan, Trigger, answer_info, get_replanner, trigger_info
 from ..sim.disturbance import Disturbance
-from ..sim.output import json_ready, write_outputs
+from ..sim.output import write_outputs
 from ..sim.planned import planned_mission_time
 from ..sim.result import TRACE_COLUMNS, SimResult, Trace
 from ..sim.targets import TargetEvent
+from ..sim.triggers import TriggerRules
 from ..solver import IterationLimit, TimeLimit, solve
 from .clock import MissionClock
 from .journal import JOURNAL_VERSION, Journal, read_journal
@@ -211,6 +213,7 @@ class Manager:
         self.ledger = Ledger()
         self.vehicles = {"uav": _Vehicle(), "ugv": _Vehicle()}
         self.replanner = get_replanner(config.replanner, **config.replanner_params)
+        self.triggers = TriggerRules(config.late_s, config.missed_s, config.ugv_triggers)
         self.passive = type(self.replanner) is NoReplanner
         self.solving = False
         self.resumed = _records is not None
@@ -683,12 +686,7 @@ class Manager:
         inst = self.ledger.instance
         state = self.ledger.live_base().replace(uav=Docked(node, inst.uav.battery_j), ugv=UGVState(node),
                                                 clock_s=start)
-        instance = state.planning_instance()
-        instance = instance.replace(depot=instance.start)  # solvers that plan from the depot plan from here
-        if self.config.energy_share != 1.0:
-            alpha = instance.uav.safety_factor * self.config.energy_share
-            instance = instance.replace(uav=replace(instance.uav, safety_factor=alpha))
-        return instance
+        return state.resolve_instance(self.config.energy_share)
 
     def _after_failed_resolve(self) -> None:
         if self._holding_uav():
@@ -698,33 +696,22 @@ class Manager:
 
     # ------------------------------------------------------------------ triggers
     def _check_late(self, vehicle: str, ins_id: int, lateness: float) -> None:
-        c = self.config
-        if c.late_s is None or (vehicle == "ugv" and not c.ugv_triggers) or lateness <= c.late_s:
-            return
-        if ("late", vehicle, ins_id) not in self.ledger.fired:
+        if self.triggers.is_late(vehicle, lateness) and ("late", vehicle, ins_id) not in self.ledger.fired:
             self._fire(Trigger("late", self.clock.now(), vehicle, ins_id, lateness))
 
     def _check_missed(self, now: float) -> None:
-        c = self.config
-        if c.missed_s is None:
-            return
         for vehicle in ("uav", "ugv"):
-            if vehicle == "ugv" and not c.ugv_triggers:
-                continue
             a = self.ledger.current(vehicle)
             last = self.vehicles[vehicle].last
             if a is None or last is None or last["ins_id"] != a.ins_id or last.get("phase") != "moving":
                 continue
-            if (vehicle == "uav" and a.kind not in (MOVE, LAND)) or (vehicle == "ugv" and a.kind != MOVE):
-                continue
-            if now >= a.end_time_s + c.missed_s and ("missed_waypoint", vehicle, a.ins_id) not in self.ledger.fired:
+            if (self.triggers.watches(vehicle, a.kind) and self.triggers.is_missed(a.end_time_s, now)
+                    and ("missed_waypoint", vehicle, a.ins_id) not in self.ledger.fired):
                 self._fire(Trigger("missed_waypoint", now, vehicle, a.ins_id, now - a.end_time_s))
 
     def _fire(self, trigger: Trigger, **extra) -> Replan | None:
         """Log a trigger, let the replanner answer it, dispatch a changed answer."""
-        info: dict = {"replanner": self.replanner.name, **extra}
-        if trigger.lateness_s:
-            info["lateness_s"] = trigger.lateness_s
+        info = trigger_info(self.replanner, trigger, **extra)
         if self.passive:
             self._log(trigger.kind, trigger.vehicle, trigger.ins_id, changed=False, **info)
             return None
@@ -734,10 +721,7 @@ class Manager:
             return None
         uav, ugv = self._intended()
         answer = self.replanner.replan(state, uav, ugv, trigger)
-        info.update(changed=bool(answer.changed), phase=answer.phase, rendezvous=answer.rendezvous,
-                    trimmed=list(answer.trimmed), emergency=bool(answer.emergency))
-        if answer.info:
-            info["replan_info"] = answer.info
+        info.update(answer_info(answer))
         if answer.changed:
             problem = self._check_answer(answer)
             if problem is not None:

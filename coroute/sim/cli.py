@@ -19,8 +19,9 @@ the state file's name; ``--json`` prints the summary. Exit status 0 when every t
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
+
+from .. import argtypes
 
 EXIT_INCOMPLETE = 1
 
@@ -28,32 +29,17 @@ EXIT_INCOMPLETE = 1
 def register(sub, *, params_from, user_error) -> None:
     """Add the ``simulate`` sub-command to the ``coroute`` parser."""
 
-    def non_negative(text: str) -> float:
-        value = float(text)
-        if not math.isfinite(value) or value < 0:
-            raise ValueError(text)
-        return value
-
-    def positive(text: str) -> float:
-        value = float(text)
-        if not math.isfinite(value) or value <= 0:
-            raise ValueError(text)
-        return value
-
-    def count(text: str) -> int:
-        value = int(text)
-        if value < 0:
-            raise ValueError(text)
-        return value
+    count = argtypes.integer(0)
 
     def cmd_simulate(args) -> int:
         from ..io.actions import read_typed_action_plans
         from ..io.events import read_events
         from ..io.live import read_live_state
+        from ..json_ready import json_ready
         from ..replanner import UnknownReplannerError, get_replanner
         from ..solver import IterationLimit, TimeLimit, UnknownSolverError, available_solvers
         from .engine import Resolve, SimulationError, simulate
-        from .output import json_ready, write_outputs
+        from .output import write_outputs
         from .triggers import TriggerRules
 
         state = read_live_state(args.state)  # a state file is a live state at the mission's start
@@ -114,16 +100,17 @@ def register(sub, *, params_from, user_error) -> None:
     p.add_argument("--replanner-param", action="append", metavar="KEY=VALUE", help="a replanner parameter")
     p.add_argument("--replan-at-rendezvous", metavar="SOLVER",
                    help="re-solve the pending targets with SOLVER at every landing")
-    p.add_argument("--replan-time-limit", type=positive, metavar="SEC", help="the re-solve's time budget")
+    p.add_argument("--replan-time-limit", type=argtypes.positive, metavar="SEC", help="the re-solve's time budget")
     p.add_argument("--replan-iterations", type=count, metavar="N",
                    help="the re-solve's iteration budget (reproducible)")
     p.add_argument("--replan-energy-share", type=float, default=1.0, metavar="F",
                    help="re-planned sorties use at most this share of the usable energy (default 1)")
     p.add_argument("--replan-param", action="append", metavar="KEY=VALUE", help="a parameter of the re-solve's solver")
     p.add_argument("--events", metavar="FILE", help="AOIs inserted or withdrawn mid-mission")
-    p.add_argument("--late-tolerance", type=non_negative, default=1.0, metavar="SEC",
+    p.add_argument("--late-tolerance", type=argtypes.non_negative, default=1.0, metavar="SEC",
                    help="a move ending this late fires the 'late' trigger (default 1)")
-    p.add_argument("--missed-tolerance", type=non_negative, default=5.0, metavar="SEC",
+    p.add_argument("--missed-tolerance", type=argtypes.non_negative, default=5.0, metavar="SEC",
                    help="a move still under way this long after it was due fires 'missed_waypoint' (default 5)")
-    p.add_argument("--telemetry-hz", type=positive, default=1.0, metavar="HZ", help="telemetry rate (default 1)")
+    p.add_argument("--telemetry-hz", type=argtypes.positive, default=1.0, metavar="HZ",
+                   help="telemetry rate (default 1)")
     p.set_defaults(func=cmd_simulate)

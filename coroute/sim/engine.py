@@ -30,7 +30,6 @@ import math
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from dataclasses import replace as dc_replace
 
 from ..actions import (
     EMERGENCY_LAND,
@@ -46,7 +45,7 @@ from ..actions import (
 )
 from ..live import Airborne, Docked, Grounded, LiveState, is_target, mission_targets
 from ..model import Instance, InstanceError
-from ..replanner import NoReplanner, Replan, Replanner, Trigger, get_replanner
+from ..replanner import NoReplanner, Replan, Replanner, Trigger, answer_info, get_replanner, trigger_info
 from ..tables import ENERGY_TOLERANCE, SortieRule, recharge_time, sortie_energy
 from .disturbance import Disturbance, resolve_disturbance
 from .planned import planned_mission_time, planned_sortie
@@ -532,23 +531,18 @@ class _Mission:
                 self._at_rendezvous(None)
 
     def _check_late(self, vehicle: str, task: _Task) -> None:
-        rules = self.triggers
-        if rules.late_s is None or (vehicle == "ugv" and not rules.ugv):
-            return
         lateness = self.t - task.due_s
-        if lateness > rules.late_s:
+        if self.triggers.is_late(vehicle, lateness):
             self._fire(Trigger("late", self.t, vehicle, task.ins_id, lateness))
 
     def _watched(self, lane: _Lane, task: _Task) -> bool:
-        """Whether ``missed_waypoint`` watches ``task`` now."""
-        if lane.vehicle == "ugv":
-            return self.triggers.ugv and task.kind == MOVE and task.phase == "drive"
-        return task.kind in (MOVE, LAND) and task.phase == "fly"
+        """Whether ``missed_waypoint`` watches ``task`` now (while it moves)."""
+        moving = "drive" if lane.vehicle == "ugv" else "fly"
+        return task.phase == moving and self.triggers.watches(lane.vehicle, task.kind)
 
     def _check_missed(self, vehicle: str, task: _Task) -> bool:
-        missed = self.triggers.missed_s
         lane = self.lanes[vehicle]
-        if missed is None or task.missed or not self._watched(lane, task) or self.t < task.due_s + missed:
+        if task.missed or not self._watched(lane, task) or not self.triggers.is_missed(task.due_s, self.t):
             return False
         task.missed = True
         self._fire(Trigger("missed_waypoint", self.t, vehicle, task.ins_id, self.t - task.due_s))
@@ -664,9 +658,7 @@ class _Mission:
 
     def _fire(self, trigger: Trigger) -> Replan | None:
         """Log a trigger and let the replanner answer it; adopt a changed answer."""
-        info: dict = {"replanner": self.replanner.name}
-        if trigger.lateness_s:
-            info["lateness_s"] = trigger.lateness_s
+        info = trigger_info(self.replanner, trigger)
         if self.passive:
             self._log(trigger.kind, trigger.vehicle, trigger.ins_id, changed=False, **info)
             return None
@@ -679,10 +671,7 @@ class _Mission:
         answer = self.replanner.replan(state, uav_plan, ugv_plan, trigger)
         if not isinstance(answer, Replan):
             raise SimulationError(f"replanner {self.replanner.name!r} returned {type(answer).__name__}, not a Replan")
-        info.update(changed=bool(answer.changed), phase=answer.phase, rendezvous=answer.rendezvous,
-                    trimmed=list(answer.trimmed), emergency=bool(answer.emergency))
-        if answer.info:
-            info["replan_info"] = answer.info
+        info.update(answer_info(answer))
         if self.open_sortie is not None:
             self.open_sortie.phases.append(answer.phase)
         if answer.changed:
@@ -786,14 +775,7 @@ class _Mission:
         node = self.ugv.place.node
         pending = self._pending()
         try:
-            instance = state.replace(uav=Docked(node, energy), clock_s=start).planning_instance()
-            # The rest of the mission starts where the UAV is docked: make that the planning
-            # instance's depot too, so that a solver that plans from the depot plans from here (the
-            # home RNP plays no other part in the model: plans end anywhere).
-            instance = instance.replace(depot=instance.start)
-            if resolver.energy_share != 1.0:
-                alpha = instance.uav.safety_factor * resolver.energy_share
-                instance = instance.replace(uav=dc_replace(instance.uav, safety_factor=alpha))
+            instance = state.replace(uav=Docked(node, energy), clock_s=start).resolve_instance(resolver.energy_share)
             result = solve(instance, resolver.solver, seed=self.seed, stop=resolver.stop, **resolver.params)
         except InstanceError as exc:
             self._log("resolve_failed", "uav", None, solver=resolver.solver, reason=str(exc), pending=pending)

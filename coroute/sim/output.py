@@ -26,24 +26,12 @@ import numpy as np
 
 from ..io.actions import read_typed_action_plans, write_typed_action_plans
 from ..io.atomic import atomic_write_text
+from ..json_ready import json_ready
 from ..model import Instance, Node
 from .disturbance import Disturbance
 from .result import TRACE_COLUMNS, ActionRecord, MissionEvent, SimResult, SortieRecord, Trace
 
 ACTION_COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(ActionRecord))
-
-
-def json_ready(value):
-    """``value`` with every non-finite float as ``None`` (JSON has no infinity or NaN), recursively."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: json_ready(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_ready(v) for v in value]
-    if isinstance(value, np.generic):
-        return json_ready(value.item())
-    return value
 
 
 def output_paths(out_dir: str | os.PathLike, name: str) -> dict[str, Path]:

@@ -19,6 +19,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..actions import LAND, MOVE
+
 
 @dataclass(frozen=True)
 class TriggerRules:
@@ -45,3 +47,20 @@ class TriggerRules:
             if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))
                                       or not math.isfinite(value) or value < 0):
                 raise ValueError(f"triggers.{name} must be a finite number >= 0 or None (got {value!r})")
+
+    # The rules themselves, which the simulator and the mission manager both apply (each to its
+    # own view of the actions: exact times in simulation, telemetry on the network).
+    def watches(self, vehicle: str, kind: str) -> bool:
+        """Whether ``missed_waypoint`` watches a ``kind`` action of ``vehicle``: the UAV's moves and
+        its flight to the rendezvous, the UGV's moves (when :attr:`ugv`)."""
+        if vehicle == "ugv":
+            return self.ugv and kind == MOVE
+        return kind in (MOVE, LAND)
+
+    def is_late(self, vehicle: str, lateness_s: float) -> bool:
+        """``late``: a move of ``vehicle`` completed ``lateness_s`` after it was due, over :attr:`late_s`."""
+        return self.late_s is not None and (vehicle != "ugv" or self.ugv) and lateness_s > self.late_s
+
+    def is_missed(self, due_s: float, now_s: float) -> bool:
+        """``missed_waypoint``: a watched action due at ``due_s`` still under way at ``now_s``, :attr:`missed_s` on."""
+        return self.missed_s is not None and now_s >= due_s + self.missed_s
