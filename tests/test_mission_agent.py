@@ -6,14 +6,16 @@ Each test plays the manager with a bare endpoint and drives agents whose executo
 
 import asyncio
 
-from coroute.actions import ALLOW_LAND, ALLOW_TAKEOFF, LAND, MOVE, TAKEOFF, Action, ActionPlan
+from coroute.actions import ALLOW_LAND, ALLOW_TAKEOFF, EMERGENCY_LAND, LAND, MOVE, RECOVER, TAKEOFF, Action, ActionPlan
 from coroute.generate import generate
 from coroute.io.live import dump_live_state
 from coroute.live import LiveState, Telemetry
 from coroute.mission.agent import Agent
 from coroute.mission.clock import MissionClock
 from coroute.mission.protocol import plan_to_wire
+from coroute.mission.runner import simulated, world_config
 from coroute.mission.transport import Endpoint
+from coroute.sim.disturbance import Disturbance
 
 SCALE = 200.0
 TIMEOUT_S = 20.0
@@ -62,8 +64,9 @@ class Scripted:
 class FakeManager:
     """A manager endpoint: answers hellos with the mission, sends plans, collects completions."""
 
-    def __init__(self, resume_after=0):
+    def __init__(self, resume_after=0, world=None):
         self.clock = MissionClock(SCALE)
+        self.world = world
         self.endpoint = Endpoint("manager", INSTANCE.name, clock=self.clock)
         self.agents, self.completions = {}, []
         self.resume_after = resume_after
@@ -85,7 +88,7 @@ class FakeManager:
                                                    "epoch": self.clock.epoch, "scale": SCALE,
                                                    "peer": list(other) if other else None,
                                                    "resume_after": self.resume_after, "telemetry_period_s": 0.5,
-                                                   "world": None, "recharge_until": None}, a)
+                                                   "world": self.world, "recharge_until": None}, a)
             elif message["kind"] == "completion":
                 self.completions.append(message)
 
@@ -252,3 +255,35 @@ def test_a_restarted_agent_sends_its_logged_completions_again(tmp_path):
 
     manager = asyncio.run(asyncio.wait_for(main(), 2 * TIMEOUT_S))
     assert sorted(manager.done("ugv")) == [(5, "done"), (6, "done")]
+
+
+def test_the_recovery_takes_the_worlds_recovery_s_as_in_the_simulator():
+    """The UAV lands on the ground at A0; the UGV's recover_UAV completes recovery_s (here 8 s) after
+    the touchdown, standing still, and only then does the UAV recharge aboard (coroute.sim's rule)."""
+    world = world_config(Disturbance(recovery_s=8.0), 0)
+
+    async def main():
+        manager = FakeManager(world=world)
+        address = await manager.open()
+        agents = {v: Agent(v, simulated(v), manager=address) for v in ("uav", "ugv")}
+        tasks = [asyncio.create_task(a.run()) for a in agents.values()]
+        try:
+            await until(lambda: len(manager.agents) == 2)
+            a0 = INSTANCE.node("A0")
+            manager.plan("uav", 0, [at(TAKEOFF, 1, "R0"), move(2, "A0"),
+                                    Action(EMERGENCY_LAND, 3, None, a0.x, a0.y, 0.0)])
+            manager.plan("ugv", 0, [at(ALLOW_TAKEOFF, 1, "R0"), at(RECOVER, 3, "R0")])
+            await until(lambda: (3, "done") in manager.done("ugv") and (3, "done") in manager.done("uav"))
+            await until(lambda: agents["uav"].executor.telemetry().energy_j > 0.999 * INSTANCE.uav.battery_j)
+            manager.end()
+            await asyncio.wait_for(asyncio.gather(*tasks), TIMEOUT_S)
+        finally:
+            for t in tasks:
+                t.cancel()
+            manager.close()
+        return manager
+
+    manager = asyncio.run(asyncio.wait_for(main(), 2 * TIMEOUT_S))
+    done = {(c["vehicle"], c["ins_id"]): c for c in manager.completions if c["status"] == "done"}
+    touchdown, recovered = done[("uav", 3)]["end_s"], done[("ugv", 3)]["end_s"]
+    assert 8.0 <= recovered - touchdown <= 8.0 + 2.0  # recovery_s, plus a little message latency (x200)

@@ -16,8 +16,9 @@ Coordination, the paper's permission pairs (matched ``ins_id`` s):
   there, raises its ready flag for k and completes k when the UAV has (cleared the platform,
   touched down);
 - the emergency pair: the UAV's ``emergency_land`` k lands where it is; the UGV's
-  ``recover_UAV`` k drives to the node and completes when the UAV is down; the UAV then goes
-  aboard and recharges.
+  ``recover_UAV`` k drives to the node and, when the UAV is down, takes it aboard (the
+  executor's optional ``recover``: the simulated one takes the world's ``recovery_s``, as
+  :func:`coroute.sim.simulate` does) and completes; the UAV then recharges aboard.
 
 The ready and completion flags travel in each vehicle's telemetry, straight from agent to
 agent, so that a mission goes on while the manager restarts.
@@ -423,6 +424,8 @@ class Agent:
                     self._locked = True
                     await self._wait(lambda: self.peer.completed >= action.ins_id)
                 self.ready = None
+                if kind == RECOVER:
+                    await self._recover(action)
             else:
                 await self._execute(action)
         self.completed = max(self.completed, action.ins_id)
@@ -432,6 +435,21 @@ class Agent:
             self.phase, self.ready = "ready", action.ins_id
             await self._wait(lambda: self.peer.completed >= action.ins_id)
             self._start_recharge()
+
+    async def _recover(self, action: Action) -> None:
+        """The UAV is down beside the UGV: take it aboard (the executor's ``recover``, if it has one).
+
+        As in :func:`coroute.sim.simulate`, the recovery takes the world's ``recovery_s`` once
+        both are there, cannot be undone once begun, and the UAV's recharge starts when it ends
+        (the UAV waits for this action's completion).
+        """
+        recover = getattr(self.executor, "recover", None)
+        if recover is None:
+            return
+        self.phase, self._locked = "locked", True
+        self._send_telemetry()
+        await (recover(action, chained=self._chained) if self._chains else recover(action))
+        self._chained = True
 
     def _partner_locked(self, action: Action) -> bool:
         return self.peer.ins_id == action.ins_id and self.peer.phase == "locked"

@@ -42,12 +42,17 @@ How the agent (:mod:`coroute.mission.agent`) uses it: before a ``land_on_UGV`` i
 approach as a ``move_to_location`` to the landing's position with the landing's ``ins_id`` (so
 that a replan can still send the UAV elsewhere), waits there for the UGV's landing-ready flag,
 then calls ``execute`` with the ``land_on_UGV`` itself; the completion flags it reports are its
-own, not the executor's. Two optional extensions, used when an executor has them (the
-simulated one does; hardware executors need neither):
+own, not the executor's. Three optional extensions, used when an executor has them (the
+simulated one does; hardware executors need none):
 
 - ``async wait_for_partner(ready: asyncio.Event)``: wait over the rendezvous until ``ready`` is
   set, drawing the waiting power (without it the vehicle simply holds);
-- ``execute(action, *, chained: bool)`` and ``recharge(seconds, *, chained: bool)``: ``chained``
+- ``async recover(action)`` (UGV, ``recover_UAV``): once the grounded UAV is down beside the
+  UGV, take it aboard; the agent calls it after the touchdown and completes the action when it
+  returns (the simulated UGV stands still for the world's ``recovery_s``, as ``coroute.sim``
+  does; without it the action completes at the touchdown);
+- ``execute(action, *, chained: bool)``, ``recharge(seconds, *, chained: bool)`` and
+  ``recover(action, *, chained: bool)``: ``chained``
   says the agent went straight on from the previous action, so that a simulated vehicle does
   not count the agent's own latency (scaled up by a fast mission clock) as vehicle time.
 """

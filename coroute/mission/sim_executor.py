@@ -146,6 +146,23 @@ class SimExecutor:
         finally:
             self._save(force=True)
 
+    async def recover(self, action: Action, *, chained: bool = False) -> None:
+        """UGV, ``recover_UAV`` after the UAV's touchdown: stand still for the world's ``recovery_s``
+        while the UAV is taken aboard (``chained``: from where the UGV's time stands, else from now)."""
+        if self.vehicle != "ugv" or action.kind != RECOVER:
+            raise ExecutionError(f"only the UGV recovers the UAV (got {action.kind} on the {self.vehicle.upper()})")
+        if not chained:
+            self._catch_up()
+        m = self.model
+        m.stop(until=m.time_s + self.world.disturbance.recovery_s)
+        try:
+            await self._finish()
+        except asyncio.CancelledError:
+            self._hold()
+            raise
+        finally:
+            self._save(force=True)
+
     async def wait_for_partner(self, ready: asyncio.Event) -> None:
         """Over the rendezvous: wait for the UGV at ``P_wait`` from the arrival until ``ready`` is set."""
         m = self._uav_model()
