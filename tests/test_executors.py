@@ -582,3 +582,49 @@ def test_field_modules_import_without_their_optional_stacks():
             "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True)
     assert out.stdout.strip() == "[]"
+
+
+# ---------------------------------------------------------------------- coroute mission agent --executor
+def test_mission_agent_hardware_executors_say_what_is_missing_in_one_line(capsys, monkeypatch):
+    from coroute.cli import main
+
+    monkeypatch.setitem(sys.modules, "mavsdk", None)
+    monkeypatch.setitem(sys.modules, "rclpy", None)
+    for argv, message in [
+        (["--vehicle", "uav", "--executor", "mavsdk"], "the MAVSDK executor needs MAVSDK-Python 3: pip install "
+                                                       "'coroute[mavsdk]'"),
+        (["--vehicle", "ugv", "--executor", "nav2"], "the Nav2 executor needs ROS 2 (rclpy, nav2_msgs)"),
+        (["--vehicle", "ugv", "--executor", "mavsdk"], "the MAVSDK executor drives the UAV, not the UGV"),
+        (["--vehicle", "uav", "--executor", "nav2"], "the Nav2 executor drives the UGV, not the UAV"),
+        (["--vehicle", "uav", "--executor", "bogus"], "unknown executor 'bogus' (installed: mavsdk, nav2, sim)"),
+        (["--vehicle", "uav", "--executor", "mavsdk", "--origin", "47"], "--origin: expected LAT,LON"),
+        (["--vehicle", "uav", "--executor", "mavsdk", "--vehicle-state", "v.json"], "--vehicle-state is the sim"),
+    ]:
+        assert main(["mission", "agent", "--connect-timeout", "1", *argv]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("coroute: error: ") and message in err and err.count("\n") == 1, err
+
+
+def test_the_agents_executor_factories_build_the_executors_from_the_mission(monkeypatch):
+    """What the agent gets once the manager sends the mission: the stack's executor in the mission's
+    frame (a planar mission placed at --origin), on the mission clock."""
+    from coroute.executors import factories
+    from coroute.io import read_state
+    from coroute.io.export import ExportError
+    from coroute.live import LiveState
+    from coroute.mission.clock import MissionClock
+    from coroute.mission.executor import executor_factory
+
+    monkeypatch.setattr(factories, "_installed", lambda module: True)
+    start = LiveState.at_start(read_state("instances/field/field-0000.yaml"))
+    clock = MissionClock(50.0)
+    origin = (47.397742, 8.545594)
+    uav = executor_factory("mavsdk", "uav", origin=origin, connect="udpin://0.0.0.0:14541", altitude_m=9.0)(
+        start, clock, None)
+    assert isinstance(uav, MavsdkExecutor) and (uav.frame.kind, uav.frame.lat0, uav.frame.lon0) == ("geodetic", *origin)
+    assert (uav.system_address, uav.altitude_m, uav.clock) == ("udpin://0.0.0.0:14541", 9.0, clock)
+    assert (uav.speed_mps, uav.battery_j) == (start.instance.uav.speed_mps, start.instance.uav.battery_j)
+    ugv = executor_factory("nav2", "ugv", mode="map")(start, clock, None)
+    assert isinstance(ugv, Nav2Executor) and ugv.frame == start.instance.frame and ugv.clock is clock
+    with pytest.raises(ExportError, match="origin"):  # GPS goals for a planar mission need its origin
+        executor_factory("nav2", "ugv", mode="gps")(start, clock, None)

@@ -45,6 +45,8 @@ from .arrival import ArrivalRule, bearing_deg, velocity_command
 from .clock import MissionClock
 
 DEFAULT_ADDRESS = "udpin://0.0.0.0:14540"
+#: What an agent or ``coroute fly`` says when MAVSDK-Python is not installed.
+MAVSDK_MISSING = "the MAVSDK executor needs MAVSDK-Python 3: pip install 'coroute[mavsdk]'"
 
 
 def mavsdk_api() -> SimpleNamespace:
@@ -53,7 +55,7 @@ def mavsdk_api() -> SimpleNamespace:
         import mavsdk
         from mavsdk.offboard import VelocityNedYaw
     except ImportError:  # pragma: no cover - depends on the environment
-        raise ImportError("the MAVSDK executor needs MAVSDK-Python 3: pip install 'coroute[mavsdk]'") from None
+        raise ImportError(MAVSDK_MISSING) from None
     return SimpleNamespace(System=mavsdk.System, VelocityNedYaw=VelocityNedYaw)
 
 

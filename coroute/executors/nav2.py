@@ -39,6 +39,9 @@ from ..model import Frame
 from .clock import MissionClock
 
 NAV2_MODES = ("gps", "map")
+#: What an agent or ``coroute fly`` says when ROS 2 (rclpy) cannot be imported.
+NAV2_MISSING = ("the Nav2 executor needs ROS 2 (rclpy, nav2_msgs): source a ROS 2 Jazzy (or newer) installation "
+                "with Nav2; rclpy is not on PyPI")
 #: action_msgs/GoalStatus values.
 STATUS_SUCCEEDED, STATUS_CANCELED, STATUS_ABORTED = 4, 5, 6
 _STATUS = {STATUS_SUCCEEDED: "succeeded", STATUS_CANCELED: "canceled", STATUS_ABORTED: "aborted"}
@@ -201,8 +204,7 @@ class RclpyNav2:
             from rclpy.executors import SingleThreadedExecutor
             from sensor_msgs.msg import NavSatFix
         except ImportError:
-            raise ImportError("the Nav2 executor needs ROS 2 (rclpy, nav2_msgs): source a ROS 2 Jazzy (or newer) "
-                              "installation with Nav2; rclpy is not on PyPI") from None
+            raise ImportError(NAV2_MISSING) from None
         if not rclpy.ok():
             rclpy.init()
         self._rclpy = rclpy

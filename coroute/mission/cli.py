@@ -58,14 +58,24 @@ def register(sub, *, params_from, user_error) -> None:
 
     ag = msub.add_parser("agent", help="one vehicle's agent")
     ag.add_argument("--vehicle", required=True, choices=("uav", "ugv"))
-    ag.add_argument("--executor", default="sim", choices=("sim",),
-                    help="sim: the disturbed vehicle model of coroute.sim (the world the manager names)")
+    ag.add_argument("--executor", default="sim", metavar="NAME",
+                    help="sim (default): the disturbed vehicle model of coroute.sim, in the world the manager "
+                         "names; mavsdk: the UAV on PX4 through MAVSDK; nav2: the UGV on ROS 2 Nav2")
     ag.add_argument("--manager", default=f"127.0.0.1:{DEFAULT_PORT}", metavar="HOST:PORT",
                     help=f"the manager's address (default 127.0.0.1:{DEFAULT_PORT})")
     ag.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     ag.add_argument("--port", type=int, default=0, help="UDP port (default: any free one)")
     ag.add_argument("--vehicle-state", metavar="FILE",
                     help="sim: keep the simulated vehicle's state here, so that a restarted agent finds it")
+    ag.add_argument("--origin", metavar="LAT,LON",
+                    help="mavsdk, nav2: WGS84 position of a planar mission's (0, 0) (x east, y north); "
+                         "geodetic missions take none")
+    ag.add_argument("--connect", default="udpin://0.0.0.0:14540", metavar="URL",
+                    help="mavsdk: the MAVSDK connection (default: PX4 SITL's udpin://0.0.0.0:14540)")
+    ag.add_argument("--altitude", type=argtypes.positive, default=7.0, metavar="M",
+                    help="mavsdk: cruise altitude above take-off (default 7)")
+    ag.add_argument("--nav2-mode", default="gps", choices=("gps", "map"),
+                    help="nav2: FollowGPSWaypoints (default) or map-frame NavigateToPose (local metres)")
     ag.add_argument("--completions-log", metavar="FILE", help="append every completion to FILE (JSON lines)")
     ag.add_argument("--connect-timeout", type=argtypes.positive, default=30.0, metavar="SEC",
                     help="give up when no manager answers within SEC wall seconds (default 30)")
@@ -372,17 +382,43 @@ def _cmd_manager(args, params_from, user_error) -> int:
     return _watched(args, user_error, out, name, launch, banner)
 
 
+def _executor_options(args, user_error) -> dict:
+    """The options of ``--executor``: each executor takes its own."""
+    if args.executor == "sim":
+        return {"snapshot": args.vehicle_state}
+    if args.vehicle_state is not None:
+        raise user_error(f"--vehicle-state is the sim executor's (not {args.executor}'s)")
+    origin = None
+    if args.origin is not None:
+        from ..io.export import ExportError, parse_origin
+
+        try:
+            origin = parse_origin(args.origin)
+        except ExportError as exc:
+            raise user_error(f"--{exc}") from None
+    if args.executor == "mavsdk":
+        return {"origin": origin, "connect": args.connect, "altitude_m": args.altitude}
+    if args.executor == "nav2":
+        return {"origin": origin, "mode": args.nav2_mode}
+    return {}
+
+
 def _cmd_agent(args, user_error) -> int:
+    from ..io.export import ExportError
     from .agent import Agent
-    from .runner import simulated
+    from .executor import UnknownExecutorError, executor_factory
 
     manager = _address(args.manager, user_error)
-    agent = Agent(args.vehicle, simulated(args.vehicle, snapshot=args.vehicle_state), manager=manager,
+    try:
+        factory = executor_factory(args.executor, args.vehicle, **_executor_options(args, user_error))
+    except (UnknownExecutorError, ImportError, ValueError) as exc:
+        raise user_error(f"--executor {args.executor}: {exc}") from None
+    agent = Agent(args.vehicle, factory, manager=manager,
                   host=args.host, port=args.port, faults=_faults(args), connect_timeout_s=args.connect_timeout,
                   completions_log=args.completions_log)
     try:
         outcome = asyncio.run(agent.run())
-    except _errors() as exc:
+    except (*_errors(), ExportError, ImportError) as exc:  # the mission's frame, a stack found wanting
         raise user_error(str(exc)) from None
     print(f"{args.vehicle}: the mission ended ({outcome})")
     return 0 if outcome == "completed" else EXIT_INCOMPLETE
