@@ -613,7 +613,7 @@ def test_the_agents_executor_factories_build_the_executors_from_the_mission(monk
     from coroute.io.export import ExportError
     from coroute.live import LiveState
     from coroute.mission.clock import MissionClock
-    from coroute.mission.executor import executor_factory
+    from coroute.mission.executor_registry import executor_factory
 
     monkeypatch.setattr(factories, "_installed", lambda module: True)
     start = LiveState.at_start(read_state("instances/field/field-0000.yaml"))

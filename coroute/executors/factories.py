@@ -4,7 +4,7 @@ An agent learns the mission (its frame, the UAV's speed and battery) and the mis
 when the manager answers its ``hello``, so an agent is given an executor *factory*
 (:data:`coroute.mission.agent.ExecutorFactory`); :func:`mavsdk` and :func:`nav2` make one from the
 command line's options. They are registered under the entry-point group ``coroute.executors``
-(:func:`coroute.mission.executor.executor_factory` finds them by name), so that the mission
+(:func:`coroute.mission.executor_registry.executor_factory` finds them by name), so that the mission
 package never imports this one.
 
 Both check first that their stack can be imported, so that a missing one is a one-line error

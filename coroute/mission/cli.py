@@ -406,7 +406,7 @@ def _executor_options(args, user_error) -> dict:
 def _cmd_agent(args, user_error) -> int:
     from ..io.export import ExportError
     from .agent import Agent
-    from .executor import UnknownExecutorError, executor_factory
+    from .executor_registry import UnknownExecutorError, executor_factory
 
     manager = _address(args.manager, user_error)
     try:
