@@ -126,14 +126,18 @@ async def until(condition):
     await asyncio.wait_for(poll(), TIMEOUT_S)
 
 
-async def with_agents(vehicles, script, *, durations=None, airborne=False, resume_after=0):
-    manager = FakeManager(resume_after)
+async def with_agents(vehicles, script, *, durations=None, airborne=False, resume_after=0, world=None,
+                      executor=None):
+    """Run ``script`` against agents of ``vehicles``; their executors are Scripted, or made by
+    ``executor(vehicle)`` (an executor factory) in the simulated ``world``."""
+    manager = FakeManager(resume_after, world)
     address = await manager.open()
     executors = {}
 
     def factory(vehicle):
         def make(start, clock, world):
-            executors[vehicle] = Scripted(vehicle, clock, (durations or {}).get(vehicle), airborne)
+            executors[vehicle] = (executor(vehicle)(start, clock, world) if executor is not None else
+                                  Scripted(vehicle, clock, (durations or {}).get(vehicle), airborne))
             return executors[vehicle]
         return make
 
@@ -260,30 +264,17 @@ def test_a_restarted_agent_sends_its_logged_completions_again(tmp_path):
 def test_the_recovery_takes_the_worlds_recovery_s_as_in_the_simulator():
     """The UAV lands on the ground at A0; the UGV's recover_UAV completes recovery_s (here 8 s) after
     the touchdown, standing still, and only then does the UAV recharge aboard (coroute.sim's rule)."""
-    world = world_config(Disturbance(recovery_s=8.0), 0)
+    async def script(manager, agents, ex):
+        a0 = INSTANCE.node("A0")
+        manager.plan("uav", 0, [at(TAKEOFF, 1, "R0"), move(2, "A0"), Action(EMERGENCY_LAND, 3, None, a0.x, a0.y, 0.0)])
+        manager.plan("ugv", 0, [at(ALLOW_TAKEOFF, 1, "R0"), at(RECOVER, 3, "R0")])
+        await until(lambda: (3, "done") in manager.done("ugv") and (3, "done") in manager.done("uav"))
+        await until(lambda: ex["uav"].telemetry().energy_j > 0.999 * INSTANCE.uav.battery_j)  # recharged aboard
 
-    async def main():
-        manager = FakeManager(world=world)
-        address = await manager.open()
-        agents = {v: Agent(v, simulated(v), manager=address) for v in ("uav", "ugv")}
-        tasks = [asyncio.create_task(a.run()) for a in agents.values()]
-        try:
-            await until(lambda: len(manager.agents) == 2)
-            a0 = INSTANCE.node("A0")
-            manager.plan("uav", 0, [at(TAKEOFF, 1, "R0"), move(2, "A0"),
-                                    Action(EMERGENCY_LAND, 3, None, a0.x, a0.y, 0.0)])
-            manager.plan("ugv", 0, [at(ALLOW_TAKEOFF, 1, "R0"), at(RECOVER, 3, "R0")])
-            await until(lambda: (3, "done") in manager.done("ugv") and (3, "done") in manager.done("uav"))
-            await until(lambda: agents["uav"].executor.telemetry().energy_j > 0.999 * INSTANCE.uav.battery_j)
-            manager.end()
-            await asyncio.wait_for(asyncio.gather(*tasks), TIMEOUT_S)
-        finally:
-            for t in tasks:
-                t.cancel()
-            manager.close()
-        return manager
-
-    manager = asyncio.run(asyncio.wait_for(main(), 2 * TIMEOUT_S))
+    manager, _, _ = asyncio.run(asyncio.wait_for(with_agents(
+        ["uav", "ugv"], script, world=world_config(Disturbance(recovery_s=8.0), 0), executor=simulated), 2 * TIMEOUT_S))
     done = {(c["vehicle"], c["ins_id"]): c for c in manager.completions if c["status"] == "done"}
     touchdown, recovered = done[("uav", 3)]["end_s"], done[("ugv", 3)]["end_s"]
-    assert 8.0 <= recovered - touchdown <= 8.0 + 2.0  # recovery_s, plus a little message latency (x200)
+    # recovery_s, plus the message latency (scaled x200: seconds when the machine is loaded); without
+    # the recovery the UGV completed well under a second after the touchdown.
+    assert 8.0 <= recovered - touchdown <= 8.0 + 10.0

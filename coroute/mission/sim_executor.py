@@ -138,13 +138,7 @@ class SimExecutor:
         if m.airborne:
             raise ExecutionError("the UAV is in the air; it cannot recharge")
         m.recharge(float(seconds))
-        try:
-            await self._finish()
-        except asyncio.CancelledError:
-            self._hold()
-            raise
-        finally:
-            self._save(force=True)
+        await self._to_the_end()
 
     async def recover(self, action: Action, *, chained: bool = False) -> None:
         """UGV, ``recover_UAV`` after the UAV's touchdown: stand still for the world's ``recovery_s``
@@ -155,13 +149,7 @@ class SimExecutor:
             self._catch_up()
         m = self.model
         m.stop(until=m.time_s + self.world.disturbance.recovery_s)
-        try:
-            await self._finish()
-        except asyncio.CancelledError:
-            self._hold()
-            raise
-        finally:
-            self._save(force=True)
+        await self._to_the_end()
 
     async def wait_for_partner(self, ready: asyncio.Event) -> None:
         """Over the rendezvous: wait for the UGV at ``P_wait`` from the arrival until ``ready`` is set."""
@@ -259,6 +247,16 @@ class SimExecutor:
                 raise ExecutionError(f"the UAV's battery ran out at {m.time_s:.1f} s: the UAV is lost")
             if not m.busy:
                 return
+
+    async def _to_the_end(self) -> None:
+        """:meth:`_finish` the activity just begun; a cancellation holds the vehicle where it is."""
+        try:
+            await self._finish()
+        except asyncio.CancelledError:
+            self._hold()
+            raise
+        finally:
+            self._save(force=True)
 
     def _catch_up(self) -> None:
         """Bring the model to now: an open-ended hold ends now; otherwise it idled (a UAV in the air hovers)."""
