@@ -8,8 +8,9 @@ from telemetry, are registered under ``coroute.replanners`` (``rarp``, ``proacti
 ``coroute study rarp``), which runs them on the simulator.
 """
 
+from .compose import Decision
 from .proactive import Proactive
-from .rarp import RARP, Decision, rarp
+from .rarp import RARP, rarp
 from .sortie import LiveSortie, PlanStateError, live_sortie
 
 __all__ = ["Decision", "LiveSortie", "PlanStateError", "Proactive", "RARP", "live_sortie", "rarp"]

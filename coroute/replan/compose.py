@@ -1,6 +1,6 @@
 """Write a replanner's decision for the sortie in flight as the two vehicles' action plans.
 
-A :class:`~coroute.replan.rarp.Decision` says what the rest of the sortie in flight becomes;
+A :class:`Decision` (what :func:`~coroute.replan.rarp.rarp` returns) says what the rest of the sortie in flight becomes;
 :func:`compose` writes it, with fresh ``ins_id`` s and end times from the live clock, followed
 by the later sorties repaired by :func:`~coroute.replan.splice.splice` and timed by the
 evaluator (:func:`coroute.actions.plan_actions`):
@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from dataclasses import dataclass
 
 from ..actions import ALLOW_LAND, EMERGENCY_LAND, LAND, MOVE, RECOVER, Action, ActionPlan, plan_actions
 from ..model import Agents, Instance
@@ -26,8 +26,48 @@ from ..tables import Tables, recharge_time
 from .sortie import LiveSortie, NominalTiming, sorties_of, ugv_path
 from .splice import continuable, splice
 
-if TYPE_CHECKING:
-    from .rarp import Decision
+
+@dataclass(frozen=True)
+class Decision:
+    """What :func:`~coroute.replan.rarp.rarp` decided for the sortie in flight.
+
+    Attributes
+    ----------
+    phase
+        1 (keep), 2 (roll back), 3 (roll back with the relaxed margin), 4 (emergency landing).
+    alpha
+        The safety factor of the last check made (the one the answer is feasible under, for
+        phases 1-3).
+    rendezvous
+        Where the sortie now ends (phases 1-3); ``None`` for an emergency landing.
+    kept
+        The visits still flown, in order (a prefix of the remaining ones).
+    trimmed
+        The visits taken out (the rest of the remaining ones).
+    fly_s, drive_s
+        The UAV's flight from now to the rendezvous and the UGV's drive there, as predicted.
+    energy_j, budget_j
+        What that rest of the sortie draws and the budget it had to fit in
+        (``energy_left - (1 - alpha) E``).
+    recovery
+        Phase 4: the road node where the UGV picks the UAV up.
+    """
+
+    phase: int
+    alpha: float
+    rendezvous: str | None
+    kept: tuple[str, ...]
+    trimmed: tuple[str, ...]
+    fly_s: float
+    drive_s: float
+    energy_j: float
+    budget_j: float
+    recovery: str | None = None
+
+    @property
+    def changed(self) -> bool:
+        """False only for phase 1."""
+        return self.phase != 1
 
 
 def compose(live: LiveSortie, decision: Decision, *, first_ins_id: int, version: int, mission: str,

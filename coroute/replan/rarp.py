@@ -25,61 +25,16 @@ replanner (``coroute.replanners``: ``rarp``) that writes its decision as action 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from ..actions import ActionPlan
 from ..live import Airborne, ugv_drive_m
 from ..replanner import Replan
 from ..tables import ENERGY_TOLERANCE
-from .compose import compose, unchanged
+from .compose import Decision, compose, unchanged
 from .sortie import LiveSortie, NominalTiming, live_sortie, rest_energy_j
 from .splice import continuable
 
 #: The paper's relaxed margin of phase 3.
 RELAXED_ALPHA = 0.95
-
-
-@dataclass(frozen=True)
-class Decision:
-    """What :func:`rarp` decided for the sortie in flight.
-
-    Attributes
-    ----------
-    phase
-        1 (keep), 2 (roll back), 3 (roll back with the relaxed margin), 4 (emergency landing).
-    alpha
-        The safety factor of the last check made (the one the answer is feasible under, for
-        phases 1-3).
-    rendezvous
-        Where the sortie now ends (phases 1-3); ``None`` for an emergency landing.
-    kept
-        The visits still flown, in order (a prefix of the remaining ones).
-    trimmed
-        The visits taken out (the rest of the remaining ones).
-    fly_s, drive_s
-        The UAV's flight from now to the rendezvous and the UGV's drive there, as predicted.
-    energy_j, budget_j
-        What that rest of the sortie draws and the budget it had to fit in
-        (``energy_left - (1 - alpha) E``).
-    recovery
-        Phase 4: the road node where the UGV picks the UAV up.
-    """
-
-    phase: int
-    alpha: float
-    rendezvous: str | None
-    kept: tuple[str, ...]
-    trimmed: tuple[str, ...]
-    fly_s: float
-    drive_s: float
-    energy_j: float
-    budget_j: float
-    recovery: str | None = None
-
-    @property
-    def changed(self) -> bool:
-        """False only for phase 1."""
-        return self.phase != 1
 
 
 def budget_j(live: LiveSortie, alpha: float) -> float:
