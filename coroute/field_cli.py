@@ -10,7 +10,7 @@ and the map-based ``generate`` inputs.
                    [--origin LAT,LON] [--vehicles NAME] [--rnp-spacing M] [--no-junctions] [--cells F.geojson] --out DIR
     coroute generate osm --file F.osm [--aois N] [--seed S] [--rnp-spacing M] [--no-junctions] [--vehicles NAME]
                    [--origin LAT,LON] --out DIR
-    coroute detect STATE UAV UGV --camera ... --out REPORT.geojson [--origin LAT,LON] [--images DIR]
+    coroute detect STATE UAV UGV --camera ... --out REPORT.geojson [--origin LAT,LON] [--images DIR] [--execution F]
                    [--detector vision-chat|scene] [--scene F.geojson] [--base-url URL] [--model M] [--prompt-file F]
     coroute map FILE.geojson... --out FILE.png
     coroute fly STATE UAV UGV --vehicle uav|ugv [--origin LAT,LON] [--connect URL] [--nav2-mode gps|map]
@@ -200,7 +200,10 @@ def register(sub, *, user_error) -> None:
         try:
             camera = Camera.parse(args.camera)
             mission = geo_mission(instance, plan, _origin(args))
-            captures = plan_captures(mission, camera.altitude_m)
+            if args.execution:
+                captures = _executed_captures(args.execution, instance, mission.frame, camera.altitude_m, user_error)
+            else:
+                captures = plan_captures(mission, camera.altitude_m)
             options = {}
             if args.detector == "scene":
                 if not args.scene:
@@ -267,6 +270,9 @@ def register(sub, *, user_error) -> None:
     p.add_argument("--out", required=True, metavar="REPORT.geojson")
     p.add_argument("--origin", metavar="LAT,LON", help="WGS84 position of a planar instance's (0, 0)")
     p.add_argument("--images", metavar="DIR", help="the images, named after the AOI: DIR/<aoi_id>.jpg|.png ...")
+    p.add_argument("--execution", metavar="NAME.sim.json",
+                   help="pose the captures where and when a simulated run's UAV arrived (coroute simulate's "
+                        "files), not from the plan's schedule")
     p.add_argument("--detector", default="vision-chat", help="a registered detector (default vision-chat)")
     p.add_argument("--scene", metavar="F.geojson", help="scene detector: the simulated hazards (Points, label)")
     p.add_argument("--base-url", help="vision-chat: the endpoint (else COROUTE_VLM_BASE_URL, OPENAI_BASE_URL)")
@@ -326,6 +332,23 @@ def register(sub, *, user_error) -> None:
     p.add_argument("--out", required=True, metavar="FILE.png")
     p.add_argument("--title")
     p.set_defaults(func=cmd_map)
+
+
+def _executed_captures(path: str, instance, frame, altitude_m: float, user_error):
+    """The captures of ``coroute detect --execution``: a simulated run of this mission, read back."""
+    import json
+
+    from .detect import executed_captures
+    from .sim.output import read_result
+
+    try:
+        mission = json.loads(Path(path).read_text(encoding="utf-8")).get("mission")
+        if mission != instance.name:
+            raise user_error(f"--execution: {path} is a run of mission {mission!r}, not of {instance.name!r}")
+        result = read_result(path, instance)
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+        raise user_error(f"--execution: cannot read {path} ({exc})") from None
+    return executed_captures(result, frame, altitude_m)
 
 
 def _image_files(folder: str | None, captures, user_error) -> dict[int, Path]:

@@ -91,3 +91,62 @@ def test_detect_and_map_errors(coverage_plan, tmp_path, capsys, monkeypatch):
     bad.write_text("{")
     assert main(["map", str(bad), "--out", str(tmp_path / "m.png")]) == 2
     assert "bad.geojson:1: not GeoJSON" in capsys.readouterr().err
+
+
+def test_detect_from_a_simulated_execution(tmp_path, capsys):
+    """With --execution, the captures are where and when the simulated UAV arrived (the paper's
+    disturbances: a slower cruise, gusts, GPS error), not the plan's schedule."""
+    from coroute.actions import MOVE
+    from coroute.io import read_state
+    from coroute.io.export.geo import rounded
+    from coroute.sim.output import read_result
+
+    plan, sim = tmp_path / "plan", tmp_path / "sim"
+    assert main(["solve", str(FIELD), "--solver", "greedy", "--out", str(plan)]) == 0
+    uav, ugv = (str(plan / f"field-0000.{v}.yaml") for v in ("uav", "ugv"))
+    assert main(["simulate", str(FIELD), uav, ugv, "--seed", "3", "--disturbance", "paper",
+                 "--out", str(sim)]) in (0, 1)
+    frame = Frame("geodetic", *ORIGIN)
+    instance = read_state(FIELD)
+    scene = tmp_path / "scene.geojson"
+    a0 = instance.node("A0")
+    scene.write_text(json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"label": "victim"},
+         "geometry": {"type": "Point", "coordinates": list(reversed(frame.to_geodetic(a0.x, a0.y)))}}]}))
+    common = [str(FIELD), uav, ugv, "--camera", CAMERA, "--origin", ",".join(map(str, ORIGIN)), "--detector", "scene",
+              "--scene", str(scene)]
+    executed, planned = tmp_path / "executed.geojson", tmp_path / "planned.geojson"
+    assert main(["detect", *common, "--execution", str(sim / "field-0000.sim.json"), "--out", str(executed)]) == 0
+    assert main(["detect", *common, "--out", str(planned)]) == 0
+    capsys.readouterr()
+
+    def captures(path):
+        features = json.loads(path.read_text())["features"]
+        return [f["properties"] for f in features if f["properties"]["layer"] == "capture"]
+
+    result = read_result(sim / "field-0000.sim.json", instance)
+    arrivals = [a for a in result.actions if a.vehicle == "uav" and a.kind == MOVE and a.status == "done"]
+    got = captures(executed)
+    assert [c["ins_id"] for c in got] == [a.ins_id for a in arrivals] and [c["aoi_id"] for c in got] == [
+        a.node for a in arrivals]
+    assert [c["time_s"] for c in got] == [rounded(a.end_s) for a in arrivals]
+    plan_times = {c["ins_id"]: c["time_s"] for c in captures(planned)}
+    assert all(c["time_s"] > plan_times[c["ins_id"]] for c in got)  # a cruise 15 % slower arrives later
+    assert any(c["hazard"] and c["aoi_id"] == "A0" for c in got)  # the victim, seen from the executed pose
+
+
+def test_detect_execution_errors(tmp_path, capsys):
+    from coroute.io import read_state
+
+    plan = tmp_path / "plan"
+    assert main(["solve", str(FIELD), "--solver", "greedy", "--out", str(plan)]) == 0
+    uav, ugv = (str(plan / f"field-0000.{v}.yaml") for v in ("uav", "ugv"))
+    args = ["detect", str(FIELD), uav, ugv, "--camera", CAMERA, "--origin", "47.397742,8.545594", "--detector",
+            "scene", "--scene", str(tmp_path / "none.geojson"), "--out", str(tmp_path / "r.geojson")]
+    assert main([*args, "--execution", str(tmp_path / "missing.sim.json")]) == 2
+    assert "--execution: " in capsys.readouterr().err
+    other = tmp_path / "other.sim.json"
+    other.write_text(json.dumps({"mission": "elsewhere"}))
+    assert main([*args, "--execution", str(other)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "elsewhere" in err and read_state(FIELD).name in err

@@ -16,12 +16,12 @@ from .detection import Capture, Detection, Detector, DetectorError
 from .geotag import SurveyResult, geotag, ground_to_image, hazard_report, image_to_ground
 from .registry import UnknownDetectorError, available_detectors, load_detector
 from .scene import Hazard, SceneDetector, read_scene
-from .survey import plan_captures, run_survey
+from .survey import executed_captures, plan_captures, run_survey
 from .vision_chat import DEFAULT_PROMPT, VisionChatDetector, parse_reply
 
 __all__ = [
     "DEFAULT_PROMPT", "Capture", "Detection", "Detector", "DetectorError", "Hazard", "SceneDetector",
-    "SurveyResult", "UnknownDetectorError", "VisionChatDetector", "available_detectors", "geotag",
+    "SurveyResult", "UnknownDetectorError", "VisionChatDetector", "available_detectors", "executed_captures", "geotag",
     "ground_to_image", "hazard_report", "image_to_ground", "load_detector", "parse_reply", "plan_captures",
     "read_scene", "run_survey",
 ]
