@@ -29,6 +29,7 @@ import time
 from pathlib import Path
 
 from .. import argtypes
+from ..sim.cli import add_trigger_arguments
 
 EXIT_INCOMPLETE = 1
 DEFAULT_PORT = 47800
@@ -110,10 +111,7 @@ def _planning_arguments(p) -> None:
     p.add_argument("--events", metavar="FILE", help="AOIs inserted or withdrawn mid-mission (an events file)")
     p.add_argument("--time-scale", type=argtypes.positive, default=1.0, metavar="K",
                    help="mission seconds per wall second (default 1; e.g. 50)")
-    p.add_argument("--late-tolerance", type=argtypes.non_negative, default=1.0, metavar="SEC",
-                   help="a move ending this late fires 'late' (default 1)")
-    p.add_argument("--missed-tolerance", type=argtypes.non_negative, default=5.0, metavar="SEC",
-                   help="a move still under way this long after it was due fires 'missed_waypoint' (default 5)")
+    add_trigger_arguments(p)
     p.add_argument("--telemetry-period", type=argtypes.positive, default=0.5, metavar="SEC",
                    help="the agents' telemetry period, mission seconds (default 0.5)")
     p.add_argument("--mission-timeout", type=argtypes.positive, default=7200.0, metavar="SEC",

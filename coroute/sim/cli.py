@@ -26,6 +26,15 @@ from .. import argtypes
 EXIT_INCOMPLETE = 1
 
 
+def add_trigger_arguments(p) -> None:
+    """The deviation triggers' tolerances (:class:`~coroute.sim.triggers.TriggerRules`), as
+    ``coroute simulate`` and ``coroute mission`` take them."""
+    p.add_argument("--late-tolerance", type=argtypes.non_negative, default=1.0, metavar="SEC",
+                   help="a move ending this late fires the 'late' trigger (default 1)")
+    p.add_argument("--missed-tolerance", type=argtypes.non_negative, default=5.0, metavar="SEC",
+                   help="a move still under way this long after it was due fires 'missed_waypoint' (default 5)")
+
+
 def register(sub, *, params_from, user_error) -> None:
     """Add the ``simulate`` sub-command to the ``coroute`` parser."""
 
@@ -107,10 +116,7 @@ def register(sub, *, params_from, user_error) -> None:
                    help="re-planned sorties use at most this share of the usable energy (default 1)")
     p.add_argument("--replan-param", action="append", metavar="KEY=VALUE", help="a parameter of the re-solve's solver")
     p.add_argument("--events", metavar="FILE", help="AOIs inserted or withdrawn mid-mission")
-    p.add_argument("--late-tolerance", type=argtypes.non_negative, default=1.0, metavar="SEC",
-                   help="a move ending this late fires the 'late' trigger (default 1)")
-    p.add_argument("--missed-tolerance", type=argtypes.non_negative, default=5.0, metavar="SEC",
-                   help="a move still under way this long after it was due fires 'missed_waypoint' (default 5)")
+    add_trigger_arguments(p)
     p.add_argument("--telemetry-hz", type=argtypes.positive, default=1.0, metavar="HZ",
                    help="telemetry rate (default 1)")
     p.set_defaults(func=cmd_simulate)
