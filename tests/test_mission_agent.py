@@ -6,14 +6,16 @@ Each test plays the manager with a bare endpoint and drives agents whose executo
 
 import asyncio
 
-from coroute.actions import ALLOW_LAND, ALLOW_TAKEOFF, LAND, MOVE, TAKEOFF, Action, ActionPlan
+from coroute.actions import ALLOW_LAND, ALLOW_TAKEOFF, EMERGENCY_LAND, LAND, MOVE, RECOVER, TAKEOFF, Action, ActionPlan
 from coroute.generate import generate
 from coroute.io.live import dump_live_state
 from coroute.live import LiveState, Telemetry
 from coroute.mission.agent import Agent
 from coroute.mission.clock import MissionClock
 from coroute.mission.protocol import plan_to_wire
+from coroute.mission.runner import simulated, world_config
 from coroute.mission.transport import Endpoint
+from coroute.sim.disturbance import Disturbance
 
 SCALE = 200.0
 TIMEOUT_S = 20.0
@@ -62,8 +64,9 @@ class Scripted:
 class FakeManager:
     """A manager endpoint: answers hellos with the mission, sends plans, collects completions."""
 
-    def __init__(self, resume_after=0):
+    def __init__(self, resume_after=0, world=None):
         self.clock = MissionClock(SCALE)
+        self.world = world
         self.endpoint = Endpoint("manager", INSTANCE.name, clock=self.clock)
         self.agents, self.completions = {}, []
         self.resume_after = resume_after
@@ -85,7 +88,7 @@ class FakeManager:
                                                    "epoch": self.clock.epoch, "scale": SCALE,
                                                    "peer": list(other) if other else None,
                                                    "resume_after": self.resume_after, "telemetry_period_s": 0.5,
-                                                   "world": None, "recharge_until": None}, a)
+                                                   "world": self.world, "recharge_until": None}, a)
             elif message["kind"] == "completion":
                 self.completions.append(message)
 
@@ -123,14 +126,18 @@ async def until(condition):
     await asyncio.wait_for(poll(), TIMEOUT_S)
 
 
-async def with_agents(vehicles, script, *, durations=None, airborne=False, resume_after=0):
-    manager = FakeManager(resume_after)
+async def with_agents(vehicles, script, *, durations=None, airborne=False, resume_after=0, world=None,
+                      executor=None):
+    """Run ``script`` against agents of ``vehicles``; their executors are Scripted, or made by
+    ``executor(vehicle)`` (an executor factory) in the simulated ``world``."""
+    manager = FakeManager(resume_after, world)
     address = await manager.open()
     executors = {}
 
     def factory(vehicle):
         def make(start, clock, world):
-            executors[vehicle] = Scripted(vehicle, clock, (durations or {}).get(vehicle), airborne)
+            executors[vehicle] = (executor(vehicle)(start, clock, world) if executor is not None else
+                                  Scripted(vehicle, clock, (durations or {}).get(vehicle), airborne))
             return executors[vehicle]
         return make
 
@@ -252,3 +259,22 @@ def test_a_restarted_agent_sends_its_logged_completions_again(tmp_path):
 
     manager = asyncio.run(asyncio.wait_for(main(), 2 * TIMEOUT_S))
     assert sorted(manager.done("ugv")) == [(5, "done"), (6, "done")]
+
+
+def test_the_recovery_takes_the_worlds_recovery_s_as_in_the_simulator():
+    """The UAV lands on the ground at A0; the UGV's recover_UAV completes recovery_s (here 8 s) after
+    the touchdown, standing still, and only then does the UAV recharge aboard (coroute.sim's rule)."""
+    async def script(manager, agents, ex):
+        a0 = INSTANCE.node("A0")
+        manager.plan("uav", 0, [at(TAKEOFF, 1, "R0"), move(2, "A0"), Action(EMERGENCY_LAND, 3, None, a0.x, a0.y, 0.0)])
+        manager.plan("ugv", 0, [at(ALLOW_TAKEOFF, 1, "R0"), at(RECOVER, 3, "R0")])
+        await until(lambda: (3, "done") in manager.done("ugv") and (3, "done") in manager.done("uav"))
+        await until(lambda: ex["uav"].telemetry().energy_j > 0.999 * INSTANCE.uav.battery_j)  # recharged aboard
+
+    manager, _, _ = asyncio.run(asyncio.wait_for(with_agents(
+        ["uav", "ugv"], script, world=world_config(Disturbance(recovery_s=8.0), 0), executor=simulated), 2 * TIMEOUT_S))
+    done = {(c["vehicle"], c["ins_id"]): c for c in manager.completions if c["status"] == "done"}
+    touchdown, recovered = done[("uav", 3)]["end_s"], done[("ugv", 3)]["end_s"]
+    # recovery_s, plus the message latency (scaled x200: seconds when the machine is loaded); without
+    # the recovery the UGV completed well under a second after the touchdown.
+    assert 8.0 <= recovered - touchdown <= 8.0 + 10.0

@@ -28,6 +28,9 @@ import sys
 import time
 from pathlib import Path
 
+from .. import argtypes
+from ..sim.cli import add_trigger_arguments
+
 EXIT_INCOMPLETE = 1
 DEFAULT_PORT = 47800
 
@@ -56,36 +59,32 @@ def register(sub, *, params_from, user_error) -> None:
 
     ag = msub.add_parser("agent", help="one vehicle's agent")
     ag.add_argument("--vehicle", required=True, choices=("uav", "ugv"))
-    ag.add_argument("--executor", default="sim", choices=("sim",),
-                    help="sim: the disturbed vehicle model of coroute.sim (the world the manager names)")
+    ag.add_argument("--executor", default="sim", metavar="NAME",
+                    help="sim (default): the disturbed vehicle model of coroute.sim, in the world the manager "
+                         "names; mavsdk: the UAV on PX4 through MAVSDK; nav2: the UGV on ROS 2 Nav2")
     ag.add_argument("--manager", default=f"127.0.0.1:{DEFAULT_PORT}", metavar="HOST:PORT",
                     help=f"the manager's address (default 127.0.0.1:{DEFAULT_PORT})")
     ag.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     ag.add_argument("--port", type=int, default=0, help="UDP port (default: any free one)")
     ag.add_argument("--vehicle-state", metavar="FILE",
                     help="sim: keep the simulated vehicle's state here, so that a restarted agent finds it")
+    ag.add_argument("--origin", metavar="LAT,LON",
+                    help="mavsdk, nav2: WGS84 position of a planar mission's (0, 0) (x east, y north); "
+                         "geodetic missions take none")
+    ag.add_argument("--connect", default="udpin://0.0.0.0:14540", metavar="URL",
+                    help="mavsdk: the MAVSDK connection (default: PX4 SITL's udpin://0.0.0.0:14540)")
+    ag.add_argument("--altitude", type=argtypes.positive, default=7.0, metavar="M",
+                    help="mavsdk: cruise altitude above take-off (default 7)")
+    ag.add_argument("--nav2-mode", default="gps", choices=("gps", "map"),
+                    help="nav2: FollowGPSWaypoints (default) or map-frame NavigateToPose (local metres)")
     ag.add_argument("--completions-log", metavar="FILE", help="append every completion to FILE (JSON lines)")
-    ag.add_argument("--connect-timeout", type=_positive, default=30.0, metavar="SEC",
+    ag.add_argument("--connect-timeout", type=argtypes.positive, default=30.0, metavar="SEC",
                     help="give up when no manager answers within SEC wall seconds (default 30)")
     _fault_arguments(ag)
     ag.set_defaults(func=lambda args: _cmd_agent(args, user_error))
 
 
 # --------------------------------------------------------------------- arguments
-def _positive(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value) or value <= 0:
-        raise ValueError(text)
-    return value
-
-
-def _non_negative(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value) or value < 0:
-        raise ValueError(text)
-    return value
-
-
 def _probability(text: str) -> float:
     value = float(text)
     if not 0.0 <= value < 1.0:
@@ -98,29 +97,26 @@ def _planning_arguments(p) -> None:
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--solver", help="registered solver of the first plan and the re-solves (default: the best)")
     p.add_argument("--iterations", type=int, metavar="N", help="the solver's iteration budget (reproducible)")
-    p.add_argument("--time-limit", type=_positive, metavar="SEC", help="the solver's time budget")
+    p.add_argument("--time-limit", type=argtypes.positive, metavar="SEC", help="the solver's time budget")
     p.add_argument("--param", action="append", metavar="KEY=VALUE", help="a solver parameter")
     p.add_argument("--seed", type=int, default=0, help="seeds the solver and the simulated world (default 0)")
     p.add_argument("--replanner", default="none",
                    help="registered replanner called at each deviation (default: none); 'resolve' re-solves "
                         "the pending targets at every rendezvous")
     p.add_argument("--replanner-param", action="append", metavar="KEY=VALUE", help="a replanner parameter")
-    p.add_argument("--energy-share", type=_positive, default=1.0, metavar="F",
+    p.add_argument("--energy-share", type=argtypes.positive, default=1.0, metavar="F",
                    help="re-solved sorties plan to this share of the usable energy (default 1)")
     p.add_argument("--disturbance", default="none", metavar="none|paper|FILE",
                    help="the simulated agents' world (default: none)")
     p.add_argument("--events", metavar="FILE", help="AOIs inserted or withdrawn mid-mission (an events file)")
-    p.add_argument("--time-scale", type=_positive, default=1.0, metavar="K",
+    p.add_argument("--time-scale", type=argtypes.positive, default=1.0, metavar="K",
                    help="mission seconds per wall second (default 1; e.g. 50)")
-    p.add_argument("--late-tolerance", type=_non_negative, default=1.0, metavar="SEC",
-                   help="a move ending this late fires 'late' (default 1)")
-    p.add_argument("--missed-tolerance", type=_non_negative, default=5.0, metavar="SEC",
-                   help="a move still under way this long after it was due fires 'missed_waypoint' (default 5)")
-    p.add_argument("--telemetry-period", type=_positive, default=0.5, metavar="SEC",
+    add_trigger_arguments(p)
+    p.add_argument("--telemetry-period", type=argtypes.positive, default=0.5, metavar="SEC",
                    help="the agents' telemetry period, mission seconds (default 0.5)")
-    p.add_argument("--mission-timeout", type=_positive, default=7200.0, metavar="SEC",
+    p.add_argument("--mission-timeout", type=argtypes.positive, default=7200.0, metavar="SEC",
                    help="end the mission (pending) at this mission time (default 7200)")
-    p.add_argument("--connect-timeout", type=_positive, default=30.0, metavar="SEC",
+    p.add_argument("--connect-timeout", type=argtypes.positive, default=30.0, metavar="SEC",
                    help="wall seconds to wait for both agents (default 30)")
 
 
@@ -130,7 +126,7 @@ def _web_arguments(p) -> None:
                    help="the live view's address (default 127.0.0.1)")
     p.add_argument("--allow-remote", action="store_true", help="let the live view listen on a non-loopback address")
     p.add_argument("--no-web", action="store_true", help="no live web view")
-    p.add_argument("--web-linger", type=_non_negative, default=0.0, metavar="SEC",
+    p.add_argument("--web-linger", type=argtypes.non_negative, default=0.0, metavar="SEC",
                    help="keep the live view up SEC wall seconds after the mission ends (default 0)")
 
 
@@ -140,7 +136,8 @@ def _fault_arguments(p) -> None:
     g.add_argument("--duplicate", type=_probability, default=0.0, metavar="P", help="send it twice with probability P")
     g.add_argument("--reorder", type=_probability, default=0.0, metavar="P",
                    help="hold it back with probability P, so that later ones overtake it")
-    g.add_argument("--delay", type=_non_negative, default=0.0, metavar="SEC", help="deliver every datagram SEC late")
+    g.add_argument("--delay", type=argtypes.non_negative, default=0.0, metavar="SEC",
+                   help="deliver every datagram SEC late")
     g.add_argument("--fault-seed", type=int, help="seed of the fault draws")
 
 
@@ -173,7 +170,7 @@ def _mission(args, params_from, user_error):
     from ..io.events import read_events
     from ..io.live import read_live_state
     from ..live import Docked
-    from ..replan import UnknownReplannerError, get_replanner
+    from ..replanner import UnknownReplannerError, get_replanner
     from ..sim.disturbance import resolve_disturbance
     from ..solver import UnknownSolverError, available_solvers
     from .manager import ManagerConfig
@@ -383,17 +380,43 @@ def _cmd_manager(args, params_from, user_error) -> int:
     return _watched(args, user_error, out, name, launch, banner)
 
 
+def _executor_options(args, user_error) -> dict:
+    """The options of ``--executor``: each executor takes its own."""
+    if args.executor == "sim":
+        return {"snapshot": args.vehicle_state}
+    if args.vehicle_state is not None:
+        raise user_error(f"--vehicle-state is the sim executor's (not {args.executor}'s)")
+    origin = None
+    if args.origin is not None:
+        from ..io.export import ExportError, parse_origin
+
+        try:
+            origin = parse_origin(args.origin)
+        except ExportError as exc:
+            raise user_error(f"--{exc}") from None
+    if args.executor == "mavsdk":
+        return {"origin": origin, "connect": args.connect, "altitude_m": args.altitude}
+    if args.executor == "nav2":
+        return {"origin": origin, "mode": args.nav2_mode}
+    return {}
+
+
 def _cmd_agent(args, user_error) -> int:
+    from ..io.export import ExportError
     from .agent import Agent
-    from .runner import simulated
+    from .executor_registry import UnknownExecutorError, executor_factory
 
     manager = _address(args.manager, user_error)
-    agent = Agent(args.vehicle, simulated(args.vehicle, snapshot=args.vehicle_state), manager=manager,
+    try:
+        factory = executor_factory(args.executor, args.vehicle, **_executor_options(args, user_error))
+    except (UnknownExecutorError, ImportError, ValueError) as exc:
+        raise user_error(f"--executor {args.executor}: {exc}") from None
+    agent = Agent(args.vehicle, factory, manager=manager,
                   host=args.host, port=args.port, faults=_faults(args), connect_timeout_s=args.connect_timeout,
                   completions_log=args.completions_log)
     try:
         outcome = asyncio.run(agent.run())
-    except _errors() as exc:
+    except (*_errors(), ExportError, ImportError) as exc:  # the mission's frame, a stack found wanting
         raise user_error(str(exc)) from None
     print(f"{args.vehicle}: the mission ended ({outcome})")
     return 0 if outcome == "completed" else EXIT_INCOMPLETE

@@ -38,12 +38,11 @@ import os
 from pathlib import Path
 
 from ..actions import ALLOW_LAND, ALLOW_TAKEOFF, EMERGENCY_LAND, LAND, MOVE, RECOVER, TAKEOFF, Action
-from ..executors.tracking import Progress
 from ..live import Docked, LiveState, Telemetry, UGVState
 from ..sim.vehicles import MODES, UAVModel, UGVModel
 from ..sim.world import World
 from .clock import MissionClock
-from .executor import ExecutionError
+from .executor import ActionProgress, ExecutionError
 from .roads import ugv_place
 
 #: Snapshots are written at most this often (mission seconds, and never more than 20 times a wall
@@ -82,7 +81,7 @@ class SimExecutor:
         self.world = world
         self.clock = clock
         self.snapshot = Path(snapshot) if snapshot is not None else None
-        self.progress = Progress()
+        self.progress = ActionProgress()
         self.model: UAVModel | UGVModel | None = None
         self.restored = False
         self._over: tuple[float, float] | None = None  # the point the UAV last arrived over (and held)
@@ -139,13 +138,18 @@ class SimExecutor:
         if m.airborne:
             raise ExecutionError("the UAV is in the air; it cannot recharge")
         m.recharge(float(seconds))
-        try:
-            await self._finish()
-        except asyncio.CancelledError:
-            self._hold()
-            raise
-        finally:
-            self._save(force=True)
+        await self._to_the_end()
+
+    async def recover(self, action: Action, *, chained: bool = False) -> None:
+        """UGV, ``recover_UAV`` after the UAV's touchdown: stand still for the world's ``recovery_s``
+        while the UAV is taken aboard (``chained``: from where the UGV's time stands, else from now)."""
+        if self.vehicle != "ugv" or action.kind != RECOVER:
+            raise ExecutionError(f"only the UGV recovers the UAV (got {action.kind} on the {self.vehicle.upper()})")
+        if not chained:
+            self._catch_up()
+        m = self.model
+        m.stop(until=m.time_s + self.world.disturbance.recovery_s)
+        await self._to_the_end()
 
     async def wait_for_partner(self, ready: asyncio.Event) -> None:
         """Over the rendezvous: wait for the UGV at ``P_wait`` from the arrival until ``ready`` is set."""
@@ -243,6 +247,16 @@ class SimExecutor:
                 raise ExecutionError(f"the UAV's battery ran out at {m.time_s:.1f} s: the UAV is lost")
             if not m.busy:
                 return
+
+    async def _to_the_end(self) -> None:
+        """:meth:`_finish` the activity just begun; a cancellation holds the vehicle where it is."""
+        try:
+            await self._finish()
+        except asyncio.CancelledError:
+            self._hold()
+            raise
+        finally:
+            self._save(force=True)
 
     def _catch_up(self) -> None:
         """Bring the model to now: an open-ended hold ends now; otherwise it idled (a UAV in the air hovers)."""

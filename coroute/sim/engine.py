@@ -16,7 +16,7 @@ rendezvous, waits there (at ``P_wait``) until the UGV's ``allow_land_on_UGV`` wi
 ``recovery_s`` after both the UAV is down and the UGV is at its node, with the UAV aboard (it
 then recharges, carried by the UGV).
 
-Replanning: the replanner (:mod:`coroute.replan`) is called at every trigger
+Replanning: the replanner (:mod:`coroute.replanner`) is called at every trigger
 (:mod:`coroute.sim.triggers`), at each landing (``landed``) and when targets change
 (``inserted``), and its answer replaces the plans. At each landing the simulator can also
 re-solve the pending targets from the live state with a registered solver (receding horizon);
@@ -30,7 +30,6 @@ import math
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from dataclasses import replace as dc_replace
 
 from ..actions import (
     EMERGENCY_LAND,
@@ -44,9 +43,9 @@ from ..actions import (
     ActionPlans,
     plan_actions,
 )
-from ..live import Airborne, Docked, Grounded, LiveState
+from ..live import Airborne, Docked, Grounded, LiveState, is_target, mission_targets
 from ..model import Instance, InstanceError
-from ..replan.protocol import NoReplanner, Replan, Replanner, Trigger, get_replanner
+from ..replanner import NoReplanner, Replan, Replanner, Trigger, answer_info, get_replanner, trigger_info
 from ..tables import ENERGY_TOLERANCE, SortieRule, recharge_time, sortie_energy
 from .disturbance import Disturbance, resolve_disturbance
 from .planned import planned_mission_time, planned_sortie
@@ -532,23 +531,18 @@ class _Mission:
                 self._at_rendezvous(None)
 
     def _check_late(self, vehicle: str, task: _Task) -> None:
-        rules = self.triggers
-        if rules.late_s is None or (vehicle == "ugv" and not rules.ugv):
-            return
         lateness = self.t - task.due_s
-        if lateness > rules.late_s:
+        if self.triggers.is_late(vehicle, lateness):
             self._fire(Trigger("late", self.t, vehicle, task.ins_id, lateness))
 
     def _watched(self, lane: _Lane, task: _Task) -> bool:
-        """Whether ``missed_waypoint`` watches ``task`` now."""
-        if lane.vehicle == "ugv":
-            return self.triggers.ugv and task.kind == MOVE and task.phase == "drive"
-        return task.kind in (MOVE, LAND) and task.phase == "fly"
+        """Whether ``missed_waypoint`` watches ``task`` now (while it moves)."""
+        moving = "drive" if lane.vehicle == "ugv" else "fly"
+        return task.phase == moving and self.triggers.watches(lane.vehicle, task.kind)
 
     def _check_missed(self, vehicle: str, task: _Task) -> bool:
-        missed = self.triggers.missed_s
         lane = self.lanes[vehicle]
-        if missed is None or task.missed or not self._watched(lane, task) or self.t < task.due_s + missed:
+        if task.missed or not self._watched(lane, task) or not self.triggers.is_missed(task.due_s, self.t):
             return False
         task.missed = True
         self._fire(Trigger("missed_waypoint", self.t, vehicle, task.ins_id, self.t - task.due_s))
@@ -605,19 +599,11 @@ class _Mission:
         self._close_sortie(end=None, landing=None, lost=True)
 
     # ------------------------------------------------------------------ targets
-    def _targets(self) -> list[str]:
-        inst = self.instance
-        rnps = inst.rnp_indices if inst.rnp_targets else ()
-        return [inst.nodes[i].id for i in tuple(inst.aoi_indices) + tuple(rnps)]
-
     def _pending(self) -> list[str]:
-        return [n for n in self._targets() if n not in self.served]
+        return [n for n in mission_targets(self.instance) if n not in self.served]
 
     def _serve(self, node: str | None, when: float, vehicle: str) -> None:
-        if node is None or node in self.served:
-            return
-        kind = self.instance.node(node).kind if node in self.instance.index else None
-        if kind == "aoi" or (kind == "rnp" and self.instance.rnp_targets):
+        if node not in self.served and is_target(self.instance, node):
             self.served[node] = (when, vehicle)
 
     def _apply_target_events(self) -> None:
@@ -672,9 +658,7 @@ class _Mission:
 
     def _fire(self, trigger: Trigger) -> Replan | None:
         """Log a trigger and let the replanner answer it; adopt a changed answer."""
-        info: dict = {"replanner": self.replanner.name}
-        if trigger.lateness_s:
-            info["lateness_s"] = trigger.lateness_s
+        info = trigger_info(self.replanner, trigger)
         if self.passive:
             self._log(trigger.kind, trigger.vehicle, trigger.ins_id, changed=False, **info)
             return None
@@ -687,10 +671,7 @@ class _Mission:
         answer = self.replanner.replan(state, uav_plan, ugv_plan, trigger)
         if not isinstance(answer, Replan):
             raise SimulationError(f"replanner {self.replanner.name!r} returned {type(answer).__name__}, not a Replan")
-        info.update(changed=bool(answer.changed), phase=answer.phase, rendezvous=answer.rendezvous,
-                    trimmed=list(answer.trimmed), emergency=bool(answer.emergency))
-        if answer.info:
-            info["replan_info"] = answer.info
+        info.update(answer_info(answer))
         if self.open_sortie is not None:
             self.open_sortie.phases.append(answer.phase)
         if answer.changed:
@@ -794,14 +775,7 @@ class _Mission:
         node = self.ugv.place.node
         pending = self._pending()
         try:
-            instance = state.replace(uav=Docked(node, energy), clock_s=start).planning_instance()
-            # The rest of the mission starts where the UAV is docked: make that the planning
-            # instance's depot too, so that a solver that plans from the depot plans from here (the
-            # home RNP plays no other part in the model: plans end anywhere).
-            instance = instance.replace(depot=instance.start)
-            if resolver.energy_share != 1.0:
-                alpha = instance.uav.safety_factor * resolver.energy_share
-                instance = instance.replace(uav=dc_replace(instance.uav, safety_factor=alpha))
+            instance = state.replace(uav=Docked(node, energy), clock_s=start).resolve_instance(resolver.energy_share)
             result = solve(instance, resolver.solver, seed=self.seed, stop=resolver.stop, **resolver.params)
         except InstanceError as exc:
             self._log("resolve_failed", "uav", None, solver=resolver.solver, reason=str(exc), pending=pending)
