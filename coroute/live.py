@@ -219,7 +219,7 @@ class LiveState:
             # starts at its depot with nothing served, whatever instance it was made from.
             inst = inst.replace(served=(), agents=None)
             object.__setattr__(self, "instance", inst)
-        targets = {inst.nodes[i].id for i in _all_targets(inst)}
+        targets = set(mission_targets(inst))
         for k, node in enumerate(sorted(served)):
             if node not in targets:
                 raise InstanceError(f"served[{k}]", f"{node!r} is not a target of mission {inst.name!r}")
@@ -283,8 +283,7 @@ class LiveState:
     @property
     def pending(self) -> tuple[str, ...]:
         """Targets not served yet, in the instance's node order."""
-        return tuple(self.instance.nodes[i].id for i in _all_targets(self.instance)
-                     if self.instance.nodes[i].id not in self.served)
+        return tuple(n for n in mission_targets(self.instance) if n not in self.served)
 
     @property
     def done(self) -> bool:
@@ -321,6 +320,34 @@ class LiveState:
                                 "(use a replanner: coroute replan)")
         agents = Agents(self.uav.node, self.uav.node, "docked", min(self.uav.energy_j, self.instance.uav.battery_j))
         return self.instance.replace(agents=agents, served=tuple(sorted(self.served)))
+
+    def resolve_instance(self, energy_share: float = 1.0) -> Instance:
+        """The instance a re-solve mid-mission plans on: :meth:`planning_instance`, adjusted.
+
+        What the simulator and the mission manager both solve when they re-plan the pending
+        targets from a docked UAV (receding horizon, inserted targets).
+
+        Parameters
+        ----------
+        energy_share
+            The re-planned sorties may use this share of the usable energy ``alpha * E``
+            (the instance's safety factor is scaled by it; 1 leaves it as it is).
+
+        Raises
+        ------
+        InstanceError
+            As :meth:`planning_instance`.
+        """
+        instance = self.planning_instance()
+        # The depot becomes the start (where the UAV is docked), because the DRL solver still plans
+        # from the depot rather than from Instance.start (being fixed on its own branch); the home
+        # RNP plays no other part in the model (plans end anywhere). Drop this line once every
+        # registered solver plans from Instance.start.
+        instance = instance.replace(depot=instance.start)
+        if energy_share != 1.0:
+            uav = replace(instance.uav, safety_factor=instance.uav.safety_factor * energy_share)
+            instance = instance.replace(uav=uav)
+        return instance
 
     # ------------------------------------------------------------------ updates
     def replace(self, **changes) -> LiveState:
@@ -361,7 +388,21 @@ class LiveState:
         return replace(self, instance=inst.replace(nodes=keep + added))
 
 
-def _all_targets(instance: Instance) -> tuple[int, ...]:
-    """Every target of the mission, served or not (``target_indices`` leaves the served ones out)."""
+# ----------------------------------------------------------------------------- targets
+def mission_targets(instance: Instance) -> tuple[str, ...]:
+    """Every target of the mission, served or not: the AOIs, then the RNPs where they are targets.
+
+    (``Instance.target_indices`` leaves the served ones out.) The simulator's and the mission
+    manager's accounts serve each of these once and list the rest as pending.
+    """
     rnps = instance.rnp_indices if instance.rnp_targets else ()
-    return tuple(instance.aoi_indices) + tuple(rnps)
+    return tuple(instance.nodes[i].id for i in (*instance.aoi_indices, *rnps))
+
+
+def is_target(instance: Instance, node: str | None) -> bool:
+    """True when ``node`` is a target of the mission (an AOI, or an RNP where RNPs are targets)."""
+    if node is None or node not in instance.index:
+        return False
+    kind = instance.node(node).kind
+    return kind == "aoi" or (kind == "rnp" and instance.rnp_targets)
+
