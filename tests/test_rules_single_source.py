@@ -14,9 +14,9 @@ import tokenize
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-#: Where the formula may appear: its one definition, and the DRL plugin's batched torch
-#: copy (its move onto coroute.tables is the DRL package's share of the same issue).
-ALLOWED = {"coroute/tables.py", "solvers/drl/batch.py"}
+#: Where the formula may appear: its one definition (scalar, numba and array forms; the DRL
+#: plugin's torch tensors go through the array form).
+ALLOWED = {"coroute/tables.py"}
 
 _WORD = re.compile(r"\w")
 #: A cruise-power name (``power``, ``power_w``, ``p``, ``uav.power_w``, ``rule.power.view(...)``) times something.
