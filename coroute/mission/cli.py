@@ -52,7 +52,7 @@ def register(sub, *, params_from, user_error) -> None:
     _web_arguments(man)
     _fault_arguments(man)
     man.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
-    man.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"UDP port (default {DEFAULT_PORT})")
+    man.add_argument("--port", type=argtypes.port, default=DEFAULT_PORT, help=f"UDP port (default {DEFAULT_PORT})")
     man.add_argument("--resume", action="store_true", help="go on with the mission journalled in DIR")
     man.add_argument("--quiet", action="store_true", help="no progress lines")
     man.set_defaults(func=lambda args: _cmd_manager(args, params_from, user_error))
@@ -65,7 +65,7 @@ def register(sub, *, params_from, user_error) -> None:
     ag.add_argument("--manager", default=f"127.0.0.1:{DEFAULT_PORT}", metavar="HOST:PORT",
                     help=f"the manager's address (default 127.0.0.1:{DEFAULT_PORT})")
     ag.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
-    ag.add_argument("--port", type=int, default=0, help="UDP port (default: any free one)")
+    ag.add_argument("--port", type=argtypes.port, default=0, help="UDP port (default: any free one)")
     ag.add_argument("--vehicle-state", metavar="FILE",
                     help="sim: keep the simulated vehicle's state here, so that a restarted agent finds it")
     ag.add_argument("--origin", metavar="LAT,LON",
@@ -85,13 +85,6 @@ def register(sub, *, params_from, user_error) -> None:
 
 
 # --------------------------------------------------------------------- arguments
-def _probability(text: str) -> float:
-    value = float(text)
-    if not 0.0 <= value < 1.0:
-        raise ValueError(text)
-    return value
-
-
 def _planning_arguments(p) -> None:
     p.add_argument("state", metavar="STATE.yaml", help="a state file (or a live-state file, the UAV docked)")
     p.add_argument("--out", required=True, metavar="DIR")
@@ -99,7 +92,7 @@ def _planning_arguments(p) -> None:
     p.add_argument("--iterations", type=int, metavar="N", help="the solver's iteration budget (reproducible)")
     p.add_argument("--time-limit", type=argtypes.positive, metavar="SEC", help="the solver's time budget")
     p.add_argument("--param", action="append", metavar="KEY=VALUE", help="a solver parameter")
-    p.add_argument("--seed", type=int, default=0, help="seeds the solver and the simulated world (default 0)")
+    p.add_argument("--seed", type=argtypes.seed, default=0, help="seeds the solver and the simulated world (default 0)")
     p.add_argument("--replanner", default="none",
                    help="registered replanner called at each deviation (default: none); 'resolve' re-solves "
                         "the pending targets at every rendezvous")
@@ -121,7 +114,8 @@ def _planning_arguments(p) -> None:
 
 
 def _web_arguments(p) -> None:
-    p.add_argument("--web-port", type=int, default=0, metavar="P", help="the live view's port (default: any free one)")
+    p.add_argument("--web-port", type=argtypes.port, default=0, metavar="P",
+                   help="the live view's port (default: any free one)")
     p.add_argument("--web-host", default="127.0.0.1", metavar="ADDR",
                    help="the live view's address (default 127.0.0.1)")
     p.add_argument("--allow-remote", action="store_true", help="let the live view listen on a non-loopback address")
@@ -132,13 +126,15 @@ def _web_arguments(p) -> None:
 
 def _fault_arguments(p) -> None:
     g = p.add_argument_group("network faults injected on what this process sends (mission seconds)")
-    g.add_argument("--loss", type=_probability, default=0.0, metavar="P", help="drop a datagram with probability P")
-    g.add_argument("--duplicate", type=_probability, default=0.0, metavar="P", help="send it twice with probability P")
-    g.add_argument("--reorder", type=_probability, default=0.0, metavar="P",
+    g.add_argument("--loss", type=argtypes.probability, default=0.0, metavar="P",
+                   help="drop a datagram with probability P")
+    g.add_argument("--duplicate", type=argtypes.probability, default=0.0, metavar="P",
+                   help="send it twice with probability P")
+    g.add_argument("--reorder", type=argtypes.probability, default=0.0, metavar="P",
                    help="hold it back with probability P, so that later ones overtake it")
     g.add_argument("--delay", type=argtypes.non_negative, default=0.0, metavar="SEC",
                    help="deliver every datagram SEC late")
-    g.add_argument("--fault-seed", type=int, help="seed of the fault draws")
+    g.add_argument("--fault-seed", type=argtypes.seed, help="seed of the fault draws")
 
 
 def _faults(args):
