@@ -121,7 +121,7 @@ def _solve_one(args, seed: int, machine: str, date: str):
     if args.warm_start:
         initial = coroute_solve(instance, args.warm_start, seed=0, stop=TimeLimit(args.warm_time)).plan
         limit = max(1.0, args.time_limit - (time.perf_counter() - t0))
-    result = solve(instance, stop=TimeLimit(limit), initial_plan=initial, log=args.log)
+    result = solve(instance, stop=TimeLimit(limit), initial_plan=initial, log=args.log, progress=args.progress)
     wall = time.perf_counter() - t0
     offset = wall - result.runtime_s  # the warm start's share
     row = {
@@ -147,7 +147,8 @@ def _stem(args) -> str:
 
 
 def _command(args) -> str:
-    return (f"nice -n 10 python benchmarks/bench_exact.py --size {args.size}"
+    return ("nice -n 5 python benchmarks/bench_exact.py" + (f" --lock {args.lock}" if args.lock else "")
+            + f" --size {args.size}"
             + (f" --start {args.start}" if args.start else "")
             + f" --first {args.first} --time-limit {args.time_limit:g}"
             + (f" --warm-start {args.warm_start} --warm-time {args.warm_time:g}" if args.warm_start else ""))
@@ -211,7 +212,9 @@ def main(argv=None) -> int:
                         "(same command) and run the others")
     parser.add_argument("--lock", default=None, help="flock this file around each instance (e.g. the shared "
                         "benchmark lock), so that other timed runs interleave")
-    parser.add_argument("--log", action="store_true", help="print the solver's progress (bound, incumbent, gap)")
+    parser.add_argument("--log", action="store_true", help="print the LP and MILP solvers' logs")
+    parser.add_argument("--progress", action="store_true", help="print the bound, the incumbent and the gap as "
+                        "they improve")
     args = parser.parse_args(argv)
 
     python = f"{platform.python_implementation()} {platform.python_version()}"

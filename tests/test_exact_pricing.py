@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from pathlib import Path
 
 import numpy as np
@@ -292,6 +293,23 @@ def test_a_capped_listing_still_gives_a_valid_bound():
     assert generated.bound <= bound <= optimum * (1 + 1e-9)
     if proven:
         assert plan is not None and math.isclose(evaluate(inst, plan).mission_time_s, optimum, rel_tol=1e-6)
+
+
+def test_a_milp_out_of_its_time_share_sends_delta_down():
+    """A MILP its share of the time cannot finish (here: no time at all) is treated like an
+    overflowing listing: delta is halved, and the bound stays valid."""
+    inst = paper("U15G5", 2)
+    optimum = exact_solve(inst).objective_s
+    lab = FlightLabelling(inst)
+    incumbent = greedy_plan(inst)
+    generated = column_generation(inst, lab, incumbent, deadline=None)
+    plan, bound, proven, info = price_and_enumerate(inst, lab, generated, incumbent,
+                                                    deadline=time.perf_counter() + 600, heuristic_share=0.0,
+                                                    milp_share=0.0)
+    deltas = [r["delta_s"] for r in info["gap_rounds"]]
+    assert len(deltas) >= 3 and not any(r["proven"] for r in info["gap_rounds"])
+    assert all(math.isclose(b, a / 2) for a, b in zip(deltas, deltas[1:]))
+    assert not proven and generated.bound <= bound <= optimum * (1 + 1e-9)
 
 
 @pytest.fixture

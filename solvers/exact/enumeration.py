@@ -14,8 +14,11 @@ the same ends that covers a superset for no more time replaces one in any plan, 
 reduced cost is no larger (the duals of cover and cut rows are nonnegative). If the MILP's
 plan beats the incumbent, the gap narrows and the listing is repeated with it.
 
-The steps are those of :func:`.colgen.solve_by_pricing`, with the columns listed by the
-labelling of :mod:`.labelling` (``listing=True``).
+The steps are those of :func:`.pricing.solve_by_pricing`, with the columns listed by the
+labelling of :mod:`.labelling` (``listing=True``). A MILP that the time share given to it
+does not finish counts like a listing that overflows: ``delta`` is bisected down, and the
+smaller MILPs that finish raise the bound to ``min(z + delta, their optimum)``; an unfinished
+one still gives ``min(z + delta, its dual bound)``.
 """
 
 from __future__ import annotations
@@ -79,7 +82,8 @@ class LabelledMaster(Master):
 
 def price_and_enumerate(instance: Instance, labelling: FlightLabelling, generated: Generated, incumbent: Plan, *,
                         deadline: float | None, seed: int = 0, log: bool = False, max_columns: int = 1_000_000,
-                        quick_columns: int = 200_000, heuristic_share: float = 0.15, on_plan=None):
+                        quick_columns: int = 200_000, heuristic_share: float = 0.15, milp_share: float = 0.5,
+                        on_plan=None):
     """Improve ``incumbent`` and prove what the gap allows: ``(plan or None, bound, proven, info)``.
 
     Parameters
@@ -96,6 +100,9 @@ def price_and_enumerate(instance: Instance, labelling: FlightLabelling, generate
     heuristic_share
         Share of the time left given to the MILP over the restricted master's columns,
         for a better incumbent before listing.
+    milp_share
+        Share of the time left given to each MILP over listed columns; one it does not
+        finish sends ``delta`` down (a smaller MILP that can finish).
     on_plan
         Called with each better plan found.
 
@@ -135,8 +142,8 @@ def price_and_enumerate(instance: Instance, labelling: FlightLabelling, generate
         return best_plan, min(z, upper), True, info
     # `solved` is the largest delta whose listed columns' MILP was solved to optimality
     # (every plan then costs at least min(upper, z + solved)), `too_many` the least delta
-    # whose listing overflowed.
-    solved, partial = 0.0, -math.inf
+    # whose listing overflowed, `too_slow` the least whose MILP did not finish in its share.
+    solved, partial, too_slow = 0.0, -math.inf, math.inf
     info["gap_rounds"] = []
     for cap, rounds in ((min(quick_columns, max_columns), 1), (max_columns, math.inf)):
         too_many, done = math.inf, 0
@@ -144,23 +151,28 @@ def price_and_enumerate(instance: Instance, labelling: FlightLabelling, generate
             target = upper - z
             if solved >= target * (1 - 1e-12):
                 return best_plan, upper, True, info
-            delta = target if target < too_many else (solved + too_many) / 2
+            ceiling = min(too_many, too_slow)
+            delta = target if target < ceiling else (solved + ceiling) / 2
             if delta - solved <= 0.02 * target:
                 break  # the bisection between what fitted and what did not has converged
-            listed, exhaustive = labelling.price(generated.prize, generated.const, delta, listing=True, cap=cap)
+            listed, exhaustive = labelling.price(generated.prize, generated.const, delta, listing=True, cap=cap,
+                                                 deadline=deadline)
             if not exhaustive:
-                too_many = delta
+                too_many = delta  # (or the deadline stopped it: the loop ends)
                 continue
             master = LabelledMaster(instance, listed, seed=seed, log=log, cover_cuts=cuts)
-            plan, mip_bound, proven = master.solve(time_limit_s=left(), incumbent=best_plan or incumbent)
+            budget = left()
+            plan, mip_bound, proven = master.solve(time_limit_s=None if budget is None else milp_share * budget,
+                                                   incumbent=best_plan or incumbent)
             take(plan)
             done += 1
             info["gap_rounds"].append({"delta_s": delta, "columns": len(master.columns), "proven": bool(proven)})
             info.update(gap_delta_s=delta, gap_columns=len(master.columns))
-            if not proven:  # the time ran out: its dual bound, for plans within delta
+            if not proven:  # out of its share: its dual bound holds for plans within delta; try a smaller delta
                 if math.isfinite(mip_bound):
-                    partial = min(mip_bound, z + delta)
-                return best_plan, max(z, partial, min(upper, z + solved)), False, info
+                    partial = max(partial, min(mip_bound, z + delta))
+                too_slow = delta
+                continue
             solved = delta
     if solved >= (upper - z) * (1 - 1e-12):
         return best_plan, upper, True, info

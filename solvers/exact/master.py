@@ -383,10 +383,10 @@ class Master:
             status = solver.solve(model)
             if status == mb.SolveStatus.INFEASIBLE:
                 return None, math.inf, True, None
+            if math.isfinite(solver.best_objective_bound):  # a dual bound, even when stopped before a plan
+                bound = max(bound, solver.best_objective_bound)
             if status not in (mb.SolveStatus.OPTIMAL, mb.SolveStatus.FEASIBLE):
                 return None, bound, False, None
-            if math.isfinite(solver.best_objective_bound):
-                bound = max(bound, solver.best_objective_bound)
             x = np.zeros(self.n_vars)
             x[active] = np.rint(solver.values(model.get_variables()).to_numpy())
             components = self._components_off_root(x)
