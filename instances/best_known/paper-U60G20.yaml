@@ -1,0 +1,348 @@
+family: paper
+size: U60G20
+about: 'Best-known plans of coroute.generate.paper(size, seed); instance name -> mission time, proven lower bound and how
+  it was found (solver: who found the plan; bound_by: who proved the bound). Written by benchmarks/bench_exact.py; an entry
+  is never replaced by a worse one.'
+instances:
+  U60G20-0000:
+    mission_time_s: 24951.347920747085
+    mission_time_min: 415.8557986791181
+    lower_bound_s: 24462.463596749232
+    status: timeout
+    solver: toursplit
+    bound_by: exact
+    version: exact-3 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 601.174
+    time_limit_s: 600.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-15T21:35:12Z'
+    plan:
+    - start: R24
+      visits:
+      - A25
+      - A18
+      - A39
+      - A44
+      - A34
+      - A17
+      - A3
+      end: R4
+      ugv_route:
+      - R24
+      - N23
+      - N22
+      - N21
+      - R20
+      - R19
+      - N18
+      - R0
+      - R1
+      - R2
+      - R3
+      - R4
+    - start: R4
+      visits:
+      - A52
+      - A58
+      - A45
+      - A0
+      - A40
+      - A38
+      - A54
+      end: R6
+      ugv_route:
+      - R4
+      - R5
+      - R6
+    - start: R6
+      visits:
+      - A23
+      - A27
+      - A12
+      - A32
+      end: R6
+      ugv_route:
+      - R6
+    - start: R6
+      visits:
+      - A6
+      - A16
+      - A37
+      - A5
+      end: R4
+      ugv_route:
+      - R6
+      - R5
+      - R4
+    - start: R4
+      visits:
+      - A19
+      end: R2
+      ugv_route:
+      - R4
+      - R3
+      - R2
+    - start: R2
+      visits:
+      - A28
+      - A22
+      - A50
+      - A13
+      - A48
+      - A15
+      - A53
+      end: R7
+      ugv_route:
+      - R2
+      - R1
+      - R0
+      - R7
+    - start: R7
+      visits:
+      - A4
+      - A24
+      - A26
+      - A14
+      - A2
+      - A46
+      - A11
+      end: R17
+      ugv_route:
+      - R7
+      - R8
+      - N9
+      - N10
+      - R11
+      - N12
+      - R13
+      - R14
+      - R15
+      - R16
+      - R17
+    - start: R17
+      visits:
+      - A35
+      - A8
+      - A30
+      - A29
+      end: R17
+      ugv_route:
+      - R17
+    - start: R17
+      visits:
+      - A56
+      end: R17
+      ugv_route:
+      - R17
+    - start: R17
+      visits:
+      - A9
+      - A41
+      - A33
+      - A57
+      - A7
+      end: R13
+      ugv_route:
+      - R17
+      - R16
+      - R15
+      - R14
+      - R13
+    - start: R13
+      visits:
+      - A1
+      - A42
+      - A51
+      - A59
+      - A31
+      - A36
+      end: R24
+      ugv_route:
+      - R13
+      - N12
+      - R11
+      - N10
+      - N9
+      - R8
+      - R7
+      - R0
+      - N18
+      - R19
+      - R20
+      - N21
+      - N22
+      - N23
+      - R24
+    - start: R24
+      visits:
+      - A21
+      - A47
+      - A10
+      - A55
+      - A20
+      - A43
+      - A49
+      end: R27
+      ugv_route:
+      - R24
+      - N25
+      - R26
+      - R27
+  U60G20-0001:
+    mission_time_s: 22296.631976966968
+    mission_time_min: 371.61053294944946
+    lower_bound_s: 21942.03355283292
+    status: timeout
+    solver: exact
+    bound_by: exact
+    version: exact-3 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
+    runtime_s: 551.989
+    time_limit_s: 600.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-15T21:45:13Z'
+    plan:
+    - start: R13
+      visits:
+      - A31
+      - A15
+      - A33
+      - A9
+      - A54
+      - A25
+      end: R17
+      ugv_route:
+      - R13
+      - R12
+      - R16
+      - R17
+    - start: R17
+      visits:
+      - A46
+      - A5
+      - A19
+      end: R16
+      ugv_route:
+      - R17
+      - R12
+      - R16
+    - start: R16
+      visits:
+      - A57
+      - A6
+      - A26
+      - A39
+      - A55
+      - A50
+      - A49
+      end: R2
+      ugv_route:
+      - R16
+      - R9
+      - R2
+    - start: R2
+      visits:
+      - A8
+      - A48
+      - A59
+      - A34
+      - A51
+      end: R6
+      ugv_route:
+      - R2
+      - R18
+      - R4
+      - R6
+    - start: R6
+      visits:
+      - A10
+      - A0
+      - A52
+      - A40
+      - A44
+      - A22
+      end: R6
+      ugv_route:
+      - R6
+      - R4
+      - R6
+    - start: R6
+      visits:
+      - A4
+      - A35
+      - A53
+      - A27
+      end: R6
+      ugv_route:
+      - R6
+      - R5
+      - R6
+    - start: R6
+      visits:
+      - A16
+      - A41
+      - A45
+      end: R5
+      ugv_route: []
+    - start: R5
+      visits:
+      - A43
+      - A23
+      - A8
+      - A28
+      - A14
+      - A37
+      - A7
+      - A47
+      - A32
+      end: R23
+      ugv_route:
+      - R5
+      - R4
+      - R23
+    - start: R23
+      visits:
+      - A58
+      - A42
+      end: R23
+      ugv_route:
+      - R23
+      - R24
+      - R23
+    - start: R23
+      visits:
+      - A36
+      - A20
+      - A17
+      - A30
+      - A21
+      - A3
+      end: R26
+      ugv_route:
+      - R23
+      - R20
+      - R24
+      - R27
+      - R26
+    - start: R26
+      visits:
+      - A12
+      - A18
+      - A11
+      - A56
+      - A38
+      - A29
+      - A24
+      - A1
+      - A13
+      end: R10
+      ugv_route:
+      - R26
+      - R0
+      - R10
+    - start: R10
+      visits:
+      - A2
+      end: R10
+      ugv_route: []
