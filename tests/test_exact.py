@@ -15,6 +15,7 @@ from coroute.solver import SolverParameterError, Status, TimeLimit
 from coroute_solvers.exact import lower_bound
 from coroute_solvers.exact import solve as exact_solve
 from coroute_solvers.exact.columns import enumerate_columns
+from coroute_solvers.exact.master import dual_bound
 from coroute_solvers.exact.relaxation import flight_bound, spread_aois, subset_bound, subset_instance
 
 REL = 1e-6
@@ -230,3 +231,11 @@ def test_infeasible_start_plan_is_ignored(shift):
     bad = Plan((Sortie("R0", (), "R0"),) * (shift + 1))
     result = exact_solve(inst, initial_plan=bad)
     assert result.status == Status.OPTIMAL and result.evaluation.feasible
+
+
+def test_a_missing_dual_bound_reads_as_none_reached():
+    """SCIP stopped before its first LP reports no bound (pandas.NA): that is -inf, not a crash."""
+    import pandas as pd
+
+    assert dual_bound(pd.NA) == -math.inf and dual_bound(float("nan")) == -math.inf and dual_bound(None) == -math.inf
+    assert dual_bound(12.5) == 12.5 and dual_bound(math.inf) == math.inf

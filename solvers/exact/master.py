@@ -66,6 +66,16 @@ def _stdout_silenced():
         os.close(saved)
 
 
+def dual_bound(value) -> float:
+    """A MILP solver's reported dual bound as a float, ``-inf`` when it has none (a missing
+    value, e.g. ``pandas.NA`` when SCIP stopped before its first LP, or NaN)."""
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        return -math.inf
+    return value if not math.isnan(value) else -math.inf
+
+
 class Master:
     """The MILP over a column set; :meth:`solve` proves an optimum or returns the best plan and bound."""
 
@@ -383,8 +393,7 @@ class Master:
             status = solver.solve(model)
             if status == mb.SolveStatus.INFEASIBLE:
                 return None, math.inf, True, None
-            if math.isfinite(solver.best_objective_bound):  # a dual bound, even when stopped before a plan
-                bound = max(bound, solver.best_objective_bound)
+            bound = max(bound, dual_bound(solver.best_objective_bound))  # one even when stopped before a plan
             if status not in (mb.SolveStatus.OPTIMAL, mb.SolveStatus.FEASIBLE):
                 return None, bound, False, None
             x = np.zeros(self.n_vars)
