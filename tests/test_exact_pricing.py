@@ -360,7 +360,7 @@ def test_a_short_time_limit_is_kept_with_a_valid_bound(size, limit):
     from coroute.bench.best_known import read_best_known
 
     inst = paper(size, 0)
-    exact_solve(inst, stop=TimeLimit(0.5))  # compile and cache the kernels first: that is not what is timed
+    exact_solve(inst, stop=TimeLimit(limit))  # compile and cache the kernels first: that is not what is timed
     result = exact_solve(inst, stop=TimeLimit(limit))
     assert result.runtime_s <= limit + 10
     assert result.feasible and result.status in (Status.TIMEOUT, Status.OPTIMAL)

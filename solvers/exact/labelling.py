@@ -184,9 +184,10 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
     ``dist[j, m]`` is the flight time between targets, row ``n_t`` the start's;
     ``to_end[j]`` to the end (row ``n_t`` too); ``succ[j]`` the targets a label at ``j``
     may extend to (-1 pads). A column's reduced cost is ``cost - flight prize - walk prize
-    - base``. Returns ``(labels, found, complete)``: labels created, columns found (may
-    exceed the output buffers, which then hold the first ones) and whether the label
-    buffers sufficed (otherwise the search stopped early and is not exhaustive).
+    - base``. Returns ``(labels, found, complete)``: labels created, columns found (one
+    past the output buffers' size when they overflow: the search stops there, the buffers
+    holding the first ones) and whether the search ran to the end (not when a buffer, of
+    labels or of columns, was full: then it is not exhaustive).
 
     ``rule`` is the instance's :class:`~coroute.tables.SortieRule`; ``k1``, ``c2`` and
     ``fixed`` its slopes (see :class:`FlightLabelling`), used only for bounds: ``bound`` and
@@ -258,6 +259,8 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
                             out_walk[found] = w
                             out_rc[found] = rc
                         found += 1
+                        if found > out_cap:
+                            return n_lab, found, False  # the buffer is full: the caller cannot be exhaustive
         # ---- extend by one target
         for jj in range(succ.shape[1]):
             j = succ[node, jj]
