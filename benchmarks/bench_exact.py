@@ -9,7 +9,7 @@ Usage::
 
     nice -n 10 python benchmarks/bench_exact.py --size U15G5 --first 20 --time-limit 600
 
-Long runs: ``--lock /work/brief/bench.lock`` takes the lock per instance (other timed runs
+Long runs: ``--lock FILE`` takes the lock per instance (other timed runs
 interleave), ``--resume`` keeps the instances already in the CSV; the CSV, the markdown table,
 the progress trace (``*_trace.csv``: bound and incumbent over time) and the best-known file are
 written after every instance.
@@ -147,7 +147,7 @@ def _stem(args) -> str:
 
 
 def _command(args) -> str:
-    return ("nice -n 5 python benchmarks/bench_exact.py" + (f" --lock {args.lock}" if args.lock else "")
+    return ("nice -n 5 python benchmarks/bench_exact.py" + (" --lock LOCKFILE" if args.lock else "")
             + f" --size {args.size}"
             + (f" --start {args.start}" if args.start else "")
             + f" --first {args.first} --time-limit {args.time_limit:g}"
