@@ -339,11 +339,6 @@ class LiveState:
             As :meth:`planning_instance`.
         """
         instance = self.planning_instance()
-        # The depot becomes the start (where the UAV is docked), because the DRL solver still plans
-        # from the depot rather than from Instance.start (being fixed on its own branch); the home
-        # RNP plays no other part in the model (plans end anywhere). Drop this line once every
-        # registered solver plans from Instance.start.
-        instance = instance.replace(depot=instance.start)
         if energy_share != 1.0:
             uav = replace(instance.uav, safety_factor=instance.uav.safety_factor * energy_share)
             instance = instance.replace(uav=uav)

@@ -177,8 +177,8 @@ class Proactive:
         planning = None
         for a in dict.fromkeys((alpha - cut, alpha, max(alpha, self.relaxed_alpha))):
             uav_model = dataclasses.replace(instance.uav, speed_mps=speed, safety_factor=max(a, 1e-9))
-            try:  # the start as the depot, for solvers that plan from the depot
-                planning = base.replace(uav=uav_model, depot=node)
+            try:
+                planning = base.replace(uav=uav_model)
                 break
             except InstanceError:  # a target out of reach within this budget: try the next
                 continue
