@@ -1,8 +1,8 @@
 """Training throughput of the DRL plugin: instances per second of REINFORCE steps, variants side by side.
 
-Usage (timings: hold the bench lock so that no other benchmark runs meanwhile)::
+Usage (timings: run it while no other benchmark runs)::
 
-    flock /work/brief/bench.lock nice -n 5 python benchmarks/bench_drl_train.py \\
+    nice -n 5 python benchmarks/bench_drl_train.py \\
         --ref bb978e3 --new HEAD --variants ref,float32,bfloat16,bfloat16+compile --size U15G5 --steps 6
 
 A step is what ``Trainer.train_batch`` does in the steady state (after the first epoch): draw
