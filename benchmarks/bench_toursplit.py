@@ -14,7 +14,7 @@ Commands (run from the repository root; the machine's cores are shared, so ``nic
     # the anytime curve on U45G15 (mean gap vs time), written to docs/anytime_U45G15.png
     nice -n 10 python benchmarks/bench_toursplit.py --anytime U45G15 --first 10 --budget 20.48
 
-``--stop`` is ``default`` (:data:`coroute_solvers.toursplit.DEFAULT_STOP`), ``iters:N``,
+``--stop`` is ``default`` (:func:`coroute_solvers.toursplit.default_stop` of each instance), ``iters:N``,
 ``time:S`` or ``fifth-drl`` (a time limit of one fifth of the paper's DRL(10240) runtime
 for the suite, Tables I-II: 2.44, 4.60, 6.38, 8.12, 10.10 s on an RTX 4090). Instance ``k``
 of a suite is ``instances/paper/<suite>/<suite>-kkkk.yaml`` (the generator's seed ``k``
@@ -57,12 +57,11 @@ TOLERANCE = 1e-6
 
 
 def make_stop(spec: str, suite: str):
-    """The stopping criterion named by ``spec`` (see the module docstring)."""
+    """The stopping criterion named by ``spec`` (see the module docstring; ``None``: the solver's default)."""
     from coroute.solver import IterationLimit, TimeLimit
-    from coroute_solvers.toursplit import DEFAULT_STOP
 
     if spec == "default":
-        return DEFAULT_STOP
+        return None
     if spec == "fifth-drl":
         return TimeLimit(PAPER_DRL_S[suite] / 5)
     kind, _, value = spec.partition(":")
@@ -95,18 +94,16 @@ def references(suite: str) -> tuple[dict[str, dict[str, float]], dict[str, float
                 optimum[name] = t
         if lb is not None:
             bound[name] = max(lb, bound.get(name, 0.0))
-    for path in sorted(BEST_KNOWN.glob("**/*.csv")):
-        for row in read_csv(path):
-            name = row.get("instance")
-            t, lb = finite_float(row.get("mission_time_s")), finite_float(row.get("lower_bound_s"))
-            if not name or (row.get("suite") not in (None, "", suite) and not name.startswith(suite)):
-                continue
-            if not name.startswith(suite):
-                continue
-            if lb is not None:
-                bound[name] = max(lb, bound.get(name, 0.0))
-                if t is not None and t - lb <= TOLERANCE * t:
-                    optimum[name] = t
+    from coroute.bench.best_known import read_best_known_dir
+
+    for name, entry in read_best_known_dir(BEST_KNOWN).items():
+        if not name.startswith(f"{suite}-"):
+            continue
+        t, lb = finite_float(entry.get("mission_time_s")), finite_float(entry.get("lower_bound_s"))
+        if lb is not None:
+            bound[name] = max(lb, bound.get(name, 0.0))
+            if t is not None and t - lb <= TOLERANCE * t:
+                optimum[name] = t
     return by_solver, optimum, bound
 
 
@@ -117,7 +114,9 @@ def warm_up() -> None:
     from coroute.solver import IterationLimit
     from coroute_solvers.toursplit import solve
 
-    solve(paper("U15G5", 0), seed=0, stop=IterationLimit(5))
+    # Every kernel: the exact split with detours (U15G5), the granular one (U30G10), restarts and crossovers.
+    for size in ("U15G5", "U30G10"):
+        solve(paper(size, 0), seed=0, stop=IterationLimit(300), restart_after=40)
 
 
 def run_suite(suite: str, first: int, stop_spec: str, seed: int) -> list[dict]:

@@ -13,6 +13,7 @@ the best-known files and the executors all read the layout from one place::
 
 from __future__ import annotations
 
+import errno
 import os
 from pathlib import Path
 
@@ -44,7 +45,8 @@ def suite_files(suite: str | os.PathLike, first: int | None = None) -> list[Path
     if path.is_file():
         return [path]
     if not path.is_dir():
-        raise FileNotFoundError(2, "no such suite", str(path))
+        path.stat()  # raises what is wrong: missing, a symbolic-link loop, a name too long, no permission
+        raise NotADirectoryError(errno.ENOTDIR, "not a folder of state files nor a state file", str(path))
     files = sorted(p for p in path.glob("*.yaml") if not p.name.endswith(NOT_STATE_SUFFIXES))
     if not files:
         raise ValueError(f"suite {str(path)!r} holds no state YAML files")

@@ -22,10 +22,11 @@ from pathlib import Path
 
 from ..io.atomic import atomic_write_text
 from ..io.emit import dump
+from ..io.text import read_text
 from .dask_executor import dask_results
 from .layout import CONFIG_FILE, RESULTS_FILE, SESSIONS_FILE, SUITES_FILE, plan_path, suite_files, suite_name
 from .progress import ProgressBar
-from .results import ERROR_STATUS, append_result, read_results, row_key, write_results
+from .results import ERROR_STATUS, append_result, read_folder_json, read_results, row_key, write_results
 from .task import Task, machine_tag, run_task
 
 
@@ -65,6 +66,7 @@ def bench_tasks(suites: Iterable[str | os.PathLike], solvers: Sequence[str], *, 
         When two different suites share a name (their rows could not be told apart).
     """
     suites = list(suites)
+    files = {suite: suite_files(suite, first) for suite in suites}  # each suite exists before it is resolved
     seen: dict[str, Path] = {}
     for suite in suites:
         name, where = suite_name(suite), Path(suite).resolve()
@@ -72,7 +74,7 @@ def bench_tasks(suites: Iterable[str | os.PathLike], solvers: Sequence[str], *, 
         if seen.setdefault(name, where) != where:
             raise ValueError(f"suites {str(seen[name])!r} and {str(where)!r} are both named {name!r}")
     return [Task(suite_name(suite), str(path), solver, seed)
-            for suite in suites for path in suite_files(suite, first) for solver in solvers for seed in range(seeds)]
+            for suite in suites for path in files[suite] for solver in solvers for seed in range(seeds)]
 
 
 def describe_stop(stop) -> str | None:
@@ -80,11 +82,20 @@ def describe_stop(stop) -> str | None:
     return None if stop is None else repr(stop)
 
 
+def _check_states(tasks: list[Task]) -> None:
+    """Read every state file of the bench before anything is written or run, so that a broken
+    one is named at once, not hours into a bench that it then stops."""
+    from ..io import parse_state
+
+    for path in dict.fromkeys(t.path for t in tasks):
+        parse_state(read_text(path), source=path)
+
+
 def _check_config(out: Path, stop, params: dict) -> None:
     config = {"stop": describe_stop(stop), "params": params}
     path = out / CONFIG_FILE
     if path.exists():
-        recorded = json.loads(path.read_text(encoding="utf-8"))
+        recorded = read_folder_json(path)
         if recorded != json.loads(json.dumps(config)):
             raise BenchConfigError(
                 f"{out} holds results made with stop={recorded.get('stop')} params={recorded.get('params')}, "
@@ -97,12 +108,14 @@ def _record_suites(out: Path, suites) -> None:
     """Remember where each suite lives (relative to ``out``, so the folder can move with its
     repository), so that tables can find the suite's best-known file."""
     path = out / SUITES_FILE
-    known = json.loads(path.read_text(encoding="utf-8")) if path.exists() else {}
+    recorded = read_folder_json(path) if path.exists() else {}
+    known = dict(recorded)
     for suite in suites:
         folder = Path(suite).resolve()
         folder = folder.parent if folder.is_file() else folder
         known[suite_name(suite)] = Path(os.path.relpath(folder, out.resolve())).as_posix()
-    atomic_write_text(path, json.dumps(known, indent=2, sort_keys=True) + "\n")
+    if known != recorded:  # a finished folder that cannot be written is still read
+        atomic_write_text(path, json.dumps(known, indent=2, sort_keys=True) + "\n")
 
 
 def code_version() -> str:
@@ -235,6 +248,7 @@ def run_bench(suites, solvers, *, out: str | os.PathLike, seeds: int = 1, first:
     out = Path(out)
     params = dict(params or {})
     tasks = bench_tasks(suites, solvers, seeds=seeds, first=first)
+    _check_states(tasks)
     out.mkdir(parents=True, exist_ok=True)
     _check_config(out, stop, params)
     _record_suites(out, suites)
@@ -243,7 +257,7 @@ def run_bench(suites, solvers, *, out: str | os.PathLike, seeds: int = 1, first:
     old = read_results(results)
     # Finished rows stay; error rows of tasks in this bench are dropped so that they run again.
     kept = [r for r in old if r["status"] != ERROR_STATUS or row_key(r) not in wanted]
-    write_results(results, kept)  # rewrite cleanly: drops a torn line, writes the header
+    write_results(results, kept)  # rewrite cleanly where needed: drops a torn line, writes the header
     done = {row_key(r) for r in kept if r["status"] != ERROR_STATUS}
     todo = [t for t in tasks if t.key not in done]
 
@@ -251,7 +265,7 @@ def run_bench(suites, solvers, *, out: str | os.PathLike, seeds: int = 1, first:
         _log_session(out, todo)
 
     def submit_args(task: Task):
-        return (Path(task.path).read_text(encoding="utf-8"), stop, params, solve)
+        return (read_text(task.path), stop, params, solve)
 
     stream = execute(todo, submit_args, workers=workers, dask=dask)
     bar = ProgressBar(len(tasks), len(tasks) - len(todo), enabled=progress)

@@ -39,12 +39,14 @@ from types import SimpleNamespace
 
 from ..actions import EMERGENCY_LAND, LAND, MOVE, TAKEOFF, Action
 from ..live import Telemetry
-from ..mission.executor import ExecutionError
+from ..mission.executor import ActionProgress, ExecutionError
 from ..model import Frame
 from .arrival import ArrivalRule, bearing_deg, velocity_command
-from .tracking import MissionClock, Progress
+from .clock import MissionClock
 
 DEFAULT_ADDRESS = "udpin://0.0.0.0:14540"
+#: What an agent or ``coroute fly`` says when MAVSDK-Python is not installed.
+MAVSDK_MISSING = "the MAVSDK executor needs MAVSDK-Python 3: pip install 'coroute[mavsdk]'"
 
 
 def mavsdk_api() -> SimpleNamespace:
@@ -53,7 +55,7 @@ def mavsdk_api() -> SimpleNamespace:
         import mavsdk
         from mavsdk.offboard import VelocityNedYaw
     except ImportError:  # pragma: no cover - depends on the environment
-        raise ImportError("the MAVSDK executor needs MAVSDK-Python 3: pip install 'coroute[mavsdk]'") from None
+        raise ImportError(MAVSDK_MISSING) from None
     return SimpleNamespace(System=mavsdk.System, VelocityNedYaw=VelocityNedYaw)
 
 
@@ -113,7 +115,7 @@ class MavsdkExecutor:
         self._clock = MissionClock() if clock is None else None
         self.clock = clock or self._clock
         self._sleep, self._api = sleep, api
-        self.progress = Progress()
+        self.progress = ActionProgress()
         self.system = None
         self._position = None  # the latest telemetry.position() sample
         self._remaining_percent: float | None = None

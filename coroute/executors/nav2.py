@@ -34,11 +34,14 @@ from typing import Protocol
 from ..actions import ALLOW_LAND, ALLOW_TAKEOFF, MOVE, RECOVER, Action
 from ..io.coords import geodetic_of
 from ..live import Telemetry
-from ..mission.executor import ExecutionError
+from ..mission.executor import ActionProgress, ExecutionError
 from ..model import Frame
-from .tracking import MissionClock, Progress
+from .clock import MissionClock
 
 NAV2_MODES = ("gps", "map")
+#: What an agent or ``coroute fly`` says when ROS 2 (rclpy) cannot be imported.
+NAV2_MISSING = ("the Nav2 executor needs ROS 2 (rclpy, nav2_msgs): source a ROS 2 Jazzy (or newer) installation "
+                "with Nav2; rclpy is not on PyPI")
 #: action_msgs/GoalStatus values.
 STATUS_SUCCEEDED, STATUS_CANCELED, STATUS_ABORTED = 4, 5, 6
 _STATUS = {STATUS_SUCCEEDED: "succeeded", STATUS_CANCELED: "canceled", STATUS_ABORTED: "aborted"}
@@ -98,7 +101,7 @@ class Nav2Executor:
         self.port = port or RclpyNav2(node_name=node_name, fix_topic=fix_topic)
         self._clock = MissionClock() if clock is None else None
         self.clock = clock or self._clock
-        self.progress = Progress()
+        self.progress = ActionProgress()
         self._pose: tuple[float, float] | None = None  # map mode: the latest feedback pose
         self.feedback: dict = {}
 
@@ -201,8 +204,7 @@ class RclpyNav2:
             from rclpy.executors import SingleThreadedExecutor
             from sensor_msgs.msg import NavSatFix
         except ImportError:
-            raise ImportError("the Nav2 executor needs ROS 2 (rclpy, nav2_msgs): source a ROS 2 Jazzy (or newer) "
-                              "installation with Nav2; rclpy is not on PyPI") from None
+            raise ImportError(NAV2_MISSING) from None
         if not rclpy.ok():
             rclpy.init()
         self._rclpy = rclpy

@@ -26,11 +26,12 @@ from ..actions import PRIMITIVES as TYPED_PRIMITIVES
 from ..evaluate import ViolationKind, evaluate
 from ..model import Instance
 from ..plan import Plan, Sortie
-from .atomic import atomic_write_text
+from .atomic import atomic_write_files
 from .coords import geodetic_of
 from .emit import dump
-from .errors import MissionFileError
+from .errors import MissionFileError, shown
 from .fields import FORMAT_VERSION, Fields
+from .text import read_text
 from .yamlsource import SourceDocument, load_yaml
 
 TAKEOFF, MOVE, LAND = "takeoff_from_UGV", "move_to_location", "land_on_UGV"
@@ -113,9 +114,10 @@ def dump_action_plans(instance: Instance, plan: Plan) -> tuple[str, str]:
 
 def write_action_plans(instance: Instance, plan: Plan, uav_path: str | os.PathLike,
                        ugv_path: str | os.PathLike) -> tuple[Path, Path]:
-    """Write the two action-plan files of ``plan``, each atomically; see :func:`action_plans`."""
+    """Write the two action-plan files of ``plan`` atomically, both or neither; see :func:`action_plans`."""
     uav_text, ugv_text = dump_action_plans(instance, plan)
-    return atomic_write_text(uav_path, uav_text), atomic_write_text(ugv_path, ugv_text)
+    uav, ugv = atomic_write_files({uav_path: uav_text, ugv_path: ugv_text})
+    return uav, ugv
 
 
 def _locator(instance: Instance):
@@ -181,7 +183,7 @@ def read_action_plans(instance: Instance, uav_path: str | os.PathLike, ugv_path:
         disagrees with the evaluator's schedule.
     """
     uav_path, ugv_path = Path(uav_path), Path(ugv_path)
-    return parse_action_plans(instance, uav_path.read_text(encoding="utf-8"), ugv_path.read_text(encoding="utf-8"),
+    return parse_action_plans(instance, read_text(uav_path), read_text(ugv_path),
                               uav_source=str(uav_path), ugv_source=str(ugv_path))
 
 
@@ -214,7 +216,7 @@ def _read_actions(instance: Instance, doc: SourceDocument, agent: str) -> list[_
     if mission != instance.name:
         f.fail("mission", f"this file is for mission {mission!r}, not {instance.name!r}")
     if top["agent"] != agent:
-        f.fail("agent", f"expected agent: {agent} in the {agent.upper()} file (got {top['agent']!r}); "
+        f.fail("agent", f"expected agent: {agent} in the {agent.upper()} file (got {shown(top['agent'])}); "
                         "are the UAV and UGV files swapped?")
     allowed = PRIMITIVES[agent]
     geodetic = instance.frame.kind == "geodetic"
@@ -227,7 +229,7 @@ def _read_actions(instance: Instance, doc: SourceDocument, agent: str) -> list[_
             other = "ugv" if agent == "uav" else "uav"
             hint = f" ({kind} is a {other.upper()} primitive)" if kind in PRIMITIVES[other] else ""
             f.fail(f"{key}.type",
-                   f"unknown {agent.upper()} action {kind!r}{hint}; expected one of {', '.join(allowed)}")
+                   f"unknown {agent.upper()} action {shown(kind)}{hint}; expected one of {', '.join(allowed)}")
         ins_id = f.integer(raw["ins_id"], f"{key}.ins_id", minimum=1)
         node_id = f.string(raw["aoi_id"], f"{key}.aoi_id")
         if node_id not in instance.index:
@@ -251,10 +253,10 @@ def _check_location(f: Fields, instance: Instance, raw: Any, key: str, node_id: 
     if off > LOCATION_TOLERANCE_M + LOCATION_TOLERANCE_REL * math.hypot(node.x, node.y):
         if geodetic:
             lat, lon = geodetic_of(instance.frame, node.x, node.y)
-            shown, at = f"lat {a!r}, lon {b!r}", f"lat {lat!r}, lon {lon!r}"
+            given, at = f"lat {a!r}, lon {b!r}", f"lat {lat!r}, lon {lon!r}"
         else:
-            shown, at = f"x {a!r}, y {b!r}", f"x {node.x!r}, y {node.y!r}"
-        f.fail(key, f"({shown}) is {off:.3f} m from node {node_id!r}, which is at {at}")
+            given, at = f"x {a!r}, y {b!r}", f"x {node.x!r}, y {node.y!r}"
+        f.fail(key, f"({given}) is {off:.3f} m from node {node_id!r}, which is at {at}")
 
 
 def _sorties(actions: list[_Action], agent: str) -> list[_Sortie]:
@@ -390,9 +392,10 @@ def typed_action_plan_doc(instance: Instance, plan: ActionPlan) -> dict:
 
 def write_typed_action_plans(instance: Instance, plans: ActionPlans, uav_path: str | os.PathLike,
                              ugv_path: str | os.PathLike) -> tuple[Path, Path]:
-    """Write both typed plans (:func:`typed_action_plan_doc`), each file atomically."""
-    return (atomic_write_text(uav_path, dump(typed_action_plan_doc(instance, plans.uav))),
-            atomic_write_text(ugv_path, dump(typed_action_plan_doc(instance, plans.ugv))))
+    """Write both typed plans (:func:`typed_action_plan_doc`) atomically, both or neither."""
+    uav, ugv = atomic_write_files({uav_path: dump(typed_action_plan_doc(instance, plans.uav)),
+                                   ugv_path: dump(typed_action_plan_doc(instance, plans.ugv))})
+    return uav, ugv
 
 
 def read_typed_action_plans(instance: Instance, uav_path: str | os.PathLike,
@@ -412,8 +415,7 @@ def read_typed_action_plans(instance: Instance, uav_path: str | os.PathLike,
         Naming the file, the key path and the line of the first problem.
     """
     uav_path, ugv_path = Path(uav_path), Path(ugv_path)
-    return parse_typed_action_plans(instance, uav_path.read_text(encoding="utf-8"),
-                                    ugv_path.read_text(encoding="utf-8"), uav_source=str(uav_path),
+    return parse_typed_action_plans(instance, read_text(uav_path), read_text(ugv_path), uav_source=str(uav_path),
                                     ugv_source=str(ugv_path))
 
 

@@ -28,13 +28,14 @@ from .atomic import atomic_write_text
 from .coords import geodetic_of
 from .emit import dump
 from .fields import FORMAT_VERSION, Fields
+from .text import read_text
 from .yamlsource import load_yaml
 
 
 def read_events(path: str | os.PathLike, instance: Instance) -> tuple[TargetEvent, ...]:
     """Read an events file for ``instance`` (see :func:`parse_events`)."""
     path = Path(path)
-    return parse_events(path.read_text(encoding="utf-8"), instance, source=str(path))
+    return parse_events(read_text(path), instance, source=str(path))
 
 
 def parse_events(text: str, instance: Instance, *, source: str = "<events>") -> tuple[TargetEvent, ...]:
@@ -78,7 +79,10 @@ def parse_events(text: str, instance: Instance, *, source: str = "<events>") -> 
             node_id = f.string(node["id"], f"{nkey}.id")
             a, b = (f.number(node[axis], f"{nkey}.{axis}", finite=True) for axis in axes)
             x, y = instance.frame.to_local(a, b) if geodetic else (a, b)
-            added.append(Node(node_id, "aoi", x, y))
+            try:
+                added.append(Node(node_id, "aoi", x, y))
+            except InstanceError as exc:  # a position the model refuses (out of scale)
+                f.fail(nkey, exc.reason)
         removed = [f.string(r, f"{key}.remove[{j}]") for j, r in enumerate(f.sequence(raw.get("remove", []),
                                                                                       f"{key}.remove"))]
         events.append(TargetEvent(time_s, tuple(added), tuple(removed)))
