@@ -10,12 +10,12 @@ from __future__ import annotations
 import argparse
 import errno
 import json
-import math
 import os
 import sys
 from pathlib import Path
 
 from . import argtypes
+from .json_ready import json_ready
 from .model import InstanceError
 from .solver import (
     AnyOf,
@@ -43,18 +43,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _print_json(payload) -> None:
-    print(json.dumps(_finite(payload), indent=2))
-
-
-def _finite(value):
-    """JSON has no infinity: write ``null`` for inf/nan, recursively."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_finite(v) for v in value]
-    return value
+    print(json.dumps(json_ready(payload), indent=2))
 
 
 def _stop_from(args):

@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from ..model import Instance, InstanceError, Node
-from ..sim.targets import TargetEvent, check_events
+from ..target_events import TargetEvent, check_events
 from .atomic import atomic_write_text
 from .coords import geodetic_of
 from .emit import dump

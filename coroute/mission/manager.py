@@ -56,9 +56,9 @@ from ..sim.disturbance import Disturbance
 from ..sim.output import write_outputs
 from ..sim.planned import planned_mission_time
 from ..sim.result import TRACE_COLUMNS, SimResult, Trace
-from ..sim.targets import TargetEvent
 from ..sim.triggers import TriggerRules
 from ..solver import IterationLimit, TimeLimit, solve
+from ..target_events import TargetEvent
 from .clock import MissionClock
 from .journal import JOURNAL_VERSION, Journal, read_journal
 from .ledger import Ledger, plan_record

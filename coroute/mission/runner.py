@@ -17,8 +17,8 @@ from pathlib import Path
 from ..live import LiveState
 from ..sim.disturbance import Disturbance
 from ..sim.result import SimResult
-from ..sim.targets import TargetEvent
 from ..sim.world import World
+from ..target_events import TargetEvent
 from .agent import Agent, ExecutorFactory
 from .clock import MissionClock
 from .manager import Manager, ManagerConfig

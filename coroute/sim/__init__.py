@@ -9,10 +9,10 @@
 See ``docs/execution.md``.
 """
 
+from ..target_events import TargetEvent
 from .disturbance import PRESETS, Disturbance, parse_disturbance, read_disturbance, resolve_disturbance
 from .engine import Resolve, SimulationError, simulate
 from .result import OUTCOMES, ActionRecord, MissionEvent, SimResult, SortieRecord, Trace
-from .targets import TargetEvent
 from .triggers import TriggerRules
 from .vehicles import Track, UAVModel, UGVModel
 from .world import World

@@ -47,10 +47,10 @@ from ..live import Airborne, Docked, Grounded, LiveState, is_target, mission_tar
 from ..model import Instance, InstanceError
 from ..replanner import NoReplanner, Replan, Replanner, Trigger, answer_info, get_replanner, trigger_info
 from ..tables import ENERGY_TOLERANCE, SortieRule, recharge_time, sortie_energy
+from ..target_events import TargetEvent, check_events
 from .disturbance import Disturbance, resolve_disturbance
 from .planned import planned_mission_time, planned_sortie
 from .result import ActionRecord, MissionEvent, SimResult, SortieRecord
-from .targets import TargetEvent, check_events
 from .telemetry import TelemetryStream
 from .triggers import TriggerRules
 from .vehicles import UAVModel, UGVModel

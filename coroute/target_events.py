@@ -10,10 +10,10 @@ the accounts as served.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass
 
-from ..model import Instance, InstanceError, Node
+from .model import Instance, InstanceError, Node
 
 
 @dataclass(frozen=True)
@@ -68,7 +68,3 @@ def check_events(instance: Instance, events: Iterable[TargetEvent]) -> tuple[Tar
             raise InstanceError(where, exc.reason) from None
     return tuple(e for _, e in ordered)
 
-
-def inserted_ids(events: Sequence[TargetEvent]) -> tuple[str, ...]:
-    """Every AOI id the events insert, in order."""
-    return tuple(n.id for e in events for n in e.added)
