@@ -231,15 +231,17 @@ def run_checked(target: str, case) -> None:
 
 @fuzz_settings(20)
 @given(one_bad_value(["mission", "run"], [STATE], [
-    # A good run flies the tiny mission at 1000x on loopback, about a second.
-    ("--solver", ["greedy"], ["nope"]), ("--time-scale", ["1000"], ["0", "nan", "-5"]),
+    # A good run flies the tiny mission at 200x on loopback, about a second. (At 1000x one run in some
+    # hundreds failed on a machine at load 6, as tests/test_mission.py did once: the mission's wall-clock
+    # pacing has little slack there; not this suite's subject.)
+    ("--solver", ["greedy"], ["nope"]), ("--time-scale", ["200"], ["0", "nan", "-5"]),
     ("--iterations", ["5"], ["0", "-3", "x"]), ("--seed", ["2"], ["-1", "2147483648"]),
     ("--disturbance", ["paper", DISTURBANCE_FILE], ["windy", BAD_FILES["deep"][0], STATE]),
     ("--events", [EVENTS_FILE], [BAD_FILES["utf16"][0], UAV]), ("--web-port", [], ["70000", "-1", "http"]),
     ("--loss", ["0.1"], ["1", "nan", "-0.5"]), ("--fault-seed", ["4"], ["-5", "x"]),
     ("--energy-share", ["0.9"], ["0", "inf"]), ("--mission-timeout", ["600"], ["nan", "-1"]),
     ("--param", [], ["bogus=1", "x={", "novalue"]), ("--replanner", [], ["nope"]),
-]).map(lambda case: (case[0] + ["--quiet", "--no-web"] + (["--time-scale", "1000"] if "--time-scale" not in case[0]
+]).map(lambda case: (case[0] + ["--quiet", "--no-web"] + (["--time-scale", "200"] if "--time-scale" not in case[0]
                                                              else []), case[1])))
 def test_mission_command_lines(case):
     run_checked("cli mission", case)
