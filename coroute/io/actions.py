@@ -21,7 +21,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..actions import EMERGENCY_LAND, MALFORMED, PARTNER, RECOVER, Action, ActionPlan, ActionPlans
+from ..actions import (
+    EMERGENCY_LAND,
+    MALFORMED,
+    MOVE,
+    PARTNER,
+    RECOVER,
+    Action,
+    ActionPlan,
+    ActionPlans,
+    plan_actions,
+)
 from ..actions import PRIMITIVES as TYPED_PRIMITIVES
 from ..evaluate import ViolationKind, evaluate
 from ..model import Instance
@@ -34,10 +44,9 @@ from .fields import FORMAT_VERSION, Fields
 from .text import read_text
 from .yamlsource import SourceDocument, load_yaml
 
-TAKEOFF, MOVE, LAND = "takeoff_from_UGV", "move_to_location", "land_on_UGV"
-ALLOW_TAKEOFF, ALLOW_LAND = "allow_takeoff_from_UGV", "allow_land_on_UGV"
-#: The primitives each agent may carry, in sortie order.
-PRIMITIVES = {"uav": (TAKEOFF, MOVE, LAND), "ugv": (ALLOW_TAKEOFF, MOVE, ALLOW_LAND)}
+#: The primitives each agent may carry in a mission's plan from its start, in sortie order (the paper's
+#: three; a replanner's emergency primitives are for :func:`read_typed_action_plans`).
+PRIMITIVES = {agent: kinds[:3] for agent, kinds in TYPED_PRIMITIVES.items()}
 
 #: A location agrees with its node within this many metres, plus a relative part.
 LOCATION_TOLERANCE_M = 1e-3
@@ -46,8 +55,6 @@ LOCATION_TOLERANCE_REL = 1e-6
 TIME_TOLERANCE_S = 1e-3
 TIME_TOLERANCE_REL = 1e-6
 
-#: Violations that make a plan impossible to write as actions (energy and coverage do not).
-_MALFORMED = MALFORMED
 
 
 # ---------------------------------------------------------------------- writing
@@ -73,37 +80,8 @@ def action_plans(instance: Instance, plan: Plan) -> tuple[dict, dict]:
     ValueError
         When the plan is malformed (the evaluator's structural violations).
     """
-    evaluation = evaluate(instance, plan)
-    malformed = [v.message for v in evaluation.violations if v.kind in _MALFORMED]
-    if malformed:
-        raise ValueError("cannot write action plans for a malformed plan: " + "; ".join(malformed))
-    uav: list[dict] = []
-    ugv: list[dict] = []
-    location = _locator(instance)
-    next_id = 1
-
-    def action(kind: str, node: str, ins_id: int, end_time: float) -> dict:
-        return {"type": kind, "location": location(node), "ins_id": ins_id, "aoi_id": node,
-                "end_time": float(end_time)}
-
-    for s in evaluation.sorties:
-        takeoff_id, next_id = next_id, next_id + 1
-        uav.append(action(TAKEOFF, s.start, takeoff_id, s.takeoff_s))
-        ugv.append(action(ALLOW_TAKEOFF, s.start, takeoff_id, s.takeoff_s))
-        for node, t in zip(s.visits, s.visit_times_s, strict=True):
-            uav.append(action(MOVE, node, next_id, t))
-            next_id += 1
-        for node, t in zip(s.route[1:], s.route_times_s[1:], strict=True):
-            ugv.append(action(MOVE, node, next_id, t))
-            next_id += 1
-        land_id, next_id = next_id, next_id + 1
-        uav.append(action(LAND, s.end, land_id, s.landing_s))
-        ugv.append(action(ALLOW_LAND, s.end, land_id, s.landing_s))
-
-    def header(agent: str, actions: list[dict]) -> dict:
-        return {"coroute": FORMAT_VERSION, "mission": instance.name, "agent": agent, "actions": actions}
-
-    return header("uav", uav), header("ugv", ugv)
+    plans = plan_actions(instance, plan)
+    return typed_action_plan_doc(instance, plans.uav), typed_action_plan_doc(instance, plans.ugv)
 
 
 def dump_action_plans(instance: Instance, plan: Plan) -> tuple[str, str]:
@@ -118,20 +96,6 @@ def write_action_plans(instance: Instance, plan: Plan, uav_path: str | os.PathLi
     uav_text, ugv_text = dump_action_plans(instance, plan)
     uav, ugv = atomic_write_files({uav_path: uav_text, ugv_path: ugv_text})
     return uav, ugv
-
-
-def _locator(instance: Instance):
-    frame = instance.frame
-    if frame.kind == "geodetic":
-        def location(node_id: str) -> dict:
-            n = instance.node(node_id)
-            lat, lon = geodetic_of(frame, n.x, n.y)
-            return {"lat": lat, "lon": lon}
-    else:
-        def location(node_id: str) -> dict:
-            n = instance.node(node_id)
-            return {"x": n.x, "y": n.y}
-    return location
 
 
 # ---------------------------------------------------------------------- reading
@@ -206,41 +170,63 @@ def parse_action_plans(instance: Instance, uav_text: str, ugv_text: str, *, uav_
 
 
 def _read_actions(instance: Instance, doc: SourceDocument, agent: str) -> list[_Action]:
+    f, top = _header(instance, doc, agent)
+    return [_Action(a.kind, a.node, a.ins_id, a.end_time_s, key, doc)
+            for key, a in _actions(instance, f, top, agent, PRIMITIVES[agent])]
+
+
+def _header(instance: Instance, doc: SourceDocument, agent: str, *, optional: tuple[str, ...] = ()) -> tuple:
+    """The file's checked header: ``(fields, top mapping)``; the mission must be ``instance``'s."""
     f = Fields(doc)
     top = doc.value
     if not isinstance(top, dict):
         f.fail("", "an action-plan file must be a YAML mapping (coroute, mission, agent, actions)")
     f.version(top)
-    f.mapping(top, "", required=("coroute", "mission", "agent", "actions"))
+    f.mapping(top, "", required=("coroute", "mission", "agent", "actions"), optional=optional)
     mission = f.string(top["mission"], "mission")
     if mission != instance.name:
         f.fail("mission", f"this file is for mission {mission!r}, not {instance.name!r}")
     if top["agent"] != agent:
         f.fail("agent", f"expected agent: {agent} in the {agent.upper()} file (got {shown(top['agent'])}); "
                         "are the UAV and UGV files swapped?")
-    allowed = PRIMITIVES[agent]
+    return f, top
+
+
+def _actions(instance: Instance, f: Fields, top: dict, agent: str, allowed: tuple[str, ...]):
+    """Each action of the file as ``(key, Action)``: its type one of ``allowed``, ``ins_id`` increasing,
+    ``end_time`` finite and >= 0, its node known (the UGV's on the road) and its location on it; only an
+    ``emergency_land`` may have no node (then its location is where it lands)."""
+    other = "ugv" if agent == "uav" else "uav"
     geodetic = instance.frame.kind == "geodetic"
-    actions: list[_Action] = []
+    previous = None
     for k, raw in enumerate(f.sequence(top["actions"], "actions")):
         key = f"actions[{k}]"
         raw = f.mapping(raw, key, required=("type", "location", "ins_id", "aoi_id", "end_time"))
         kind = raw["type"]
         if kind not in allowed:
-            other = "ugv" if agent == "uav" else "uav"
-            hint = f" ({kind} is a {other.upper()} primitive)" if kind in PRIMITIVES[other] else ""
+            hint = f" ({kind} is a {other.upper()} primitive)" if kind in TYPED_PRIMITIVES[other] else ""
             f.fail(f"{key}.type",
                    f"unknown {agent.upper()} action {shown(kind)}{hint}; expected one of {', '.join(allowed)}")
         ins_id = f.integer(raw["ins_id"], f"{key}.ins_id", minimum=1)
-        node_id = f.string(raw["aoi_id"], f"{key}.aoi_id")
-        if node_id not in instance.index:
-            f.fail(f"{key}.aoi_id", f"unknown node {node_id!r}")
+        if previous is not None and ins_id <= previous:
+            f.fail(f"{key}.ins_id", f"ins_id {ins_id} does not increase (the action before has {previous}); "
+                                    "ins_ids number the actions in plan order")
+        previous = ins_id
         end_time = f.number(raw["end_time"], f"{key}.end_time", finite=True, minimum=0.0)
-        _check_location(f, instance, raw["location"], f"{key}.location", node_id, geodetic)
-        if actions and ins_id <= actions[-1].ins_id:
-            f.fail(f"{key}.ins_id", f"ins_id {ins_id} does not increase (the action before has "
-                                    f"{actions[-1].ins_id}); ins_ids number the actions in plan order")
-        actions.append(_Action(kind, node_id, ins_id, end_time, key, doc))
-    return actions
+        if raw["aoi_id"] is None and kind == EMERGENCY_LAND:
+            axes = ("lat", "lon") if geodetic else ("x", "y")
+            loc = f.mapping(raw["location"], f"{key}.location", required=axes)
+            a, b = (f.number(loc[axis], f"{key}.location.{axis}", finite=True) for axis in axes)
+            x, y = instance.frame.to_local(a, b) if geodetic else (a, b)
+            yield key, Action(kind, ins_id, None, x, y, end_time)
+            continue
+        node = f.string(raw["aoi_id"], f"{key}.aoi_id")
+        if node not in instance.index:
+            f.fail(f"{key}.aoi_id", f"unknown node {node!r}")
+        if agent == "ugv" and not instance.node(node).on_road:
+            f.fail(f"{key}.aoi_id", f"{node!r} is an AOI; the UGV stays on the road")
+        _check_location(f, instance, raw["location"], f"{key}.location", node, geodetic)
+        yield key, Action(kind, ins_id, node, instance.node(node).x, instance.node(node).y, end_time)
 
 
 def _check_location(f: Fields, instance: Instance, raw: Any, key: str, node_id: str, geodetic: bool) -> None:
@@ -318,10 +304,7 @@ def _ugv_route(instance: Instance, roads: dict[frozenset, float], sortie: _Sorti
     index = instance.index
     route = [sortie.begin.node]
     for move in sortie.moves:
-        node = instance.node(move.node)
-        if not node.on_road:
-            raise move.error(f"{move.node!r} is an AOI; the UGV stays on the road", "aoi_id")
-        here = route[-1]
+        here = route[-1]  # (each move is on the road: _actions checks it)
         length = roads.get(frozenset((here, move.node)))
         if length is None:
             raise move.error(f"no road joins {here!r} and {move.node!r}; the UGV's moves follow the road "
@@ -349,7 +332,7 @@ def _road_lengths(instance: Instance) -> dict[frozenset, float]:
 def _check_schedule(instance: Instance, plan: Plan, uav_sorties: list[_Sortie], ugv_sorties: list[_Sortie]) -> None:
     evaluation = evaluate(instance, plan)
     for v in evaluation.violations:
-        if v.kind not in _MALFORMED or v.sortie is None:
+        if v.kind not in MALFORMED or v.sortie is None:
             continue  # energy and coverage: the files carry the plan as it is
         u = uav_sorties[v.sortie - 1]
         culprit = u.begin
@@ -443,48 +426,7 @@ def parse_typed_action_plans(instance: Instance, uav_text: str, ugv_text: str, *
 
 
 def _read_typed(instance: Instance, doc: SourceDocument, agent: str):
-    f = Fields(doc)
-    top = doc.value
-    if not isinstance(top, dict):
-        f.fail("", "an action-plan file must be a YAML mapping (coroute, mission, agent, actions)")
-    f.version(top)
-    f.mapping(top, "", required=("coroute", "mission", "agent", "actions"), optional=("version",))
-    mission = f.string(top["mission"], "mission")
-    if mission != instance.name:
-        f.fail("mission", f"this file is for mission {mission!r}, not {instance.name!r}")
-    if top["agent"] != agent:
-        f.fail("agent", f"expected agent: {agent} in the {agent.upper()} file (got {top['agent']!r}); "
-                        "are the UAV and UGV files swapped?")
+    f, top = _header(instance, doc, agent, optional=("version",))
     version = f.integer(top["version"], "version", minimum=0) if "version" in top else 0
-    allowed = TYPED_PRIMITIVES[agent]
-    geodetic = instance.frame.kind == "geodetic"
-    actions: list[Action] = []
-    rows = []
-    for k, raw in enumerate(f.sequence(top["actions"], "actions")):
-        key = f"actions[{k}]"
-        raw = f.mapping(raw, key, required=("type", "location", "ins_id", "aoi_id", "end_time"))
-        kind = raw["type"]
-        if kind not in allowed:
-            f.fail(f"{key}.type", f"unknown {agent.upper()} action {kind!r}; expected one of {', '.join(allowed)}")
-        ins_id = f.integer(raw["ins_id"], f"{key}.ins_id", minimum=1)
-        if actions and ins_id <= actions[-1].ins_id:
-            f.fail(f"{key}.ins_id", f"ins_id {ins_id} does not increase (the action before has "
-                                    f"{actions[-1].ins_id}); ins_ids number the actions in plan order")
-        end_time = f.number(raw["end_time"], f"{key}.end_time", finite=True, minimum=0.0)
-        if raw["aoi_id"] is None and kind == EMERGENCY_LAND:
-            axes = ("lat", "lon") if geodetic else ("x", "y")
-            loc = f.mapping(raw["location"], f"{key}.location", required=axes)
-            a, b = (f.number(loc[axis], f"{key}.location.{axis}", finite=True) for axis in axes)
-            x, y = instance.frame.to_local(a, b) if geodetic else (a, b)
-            node = None
-        else:
-            node = f.string(raw["aoi_id"], f"{key}.aoi_id")
-            if node not in instance.index:
-                f.fail(f"{key}.aoi_id", f"unknown node {node!r}")
-            if agent == "ugv" and not instance.node(node).on_road:
-                f.fail(f"{key}.aoi_id", f"{node!r} is an AOI; the UGV stays on the road")
-            _check_location(f, instance, raw["location"], f"{key}.location", node, geodetic)
-            x, y = instance.node(node).x, instance.node(node).y
-        actions.append(Action(kind, ins_id, node, x, y, end_time))
-        rows.append((actions[-1], key, f))
-    return ActionPlan(agent, tuple(actions), mission, version), rows
+    rows = [(action, key, f) for key, action in _actions(instance, f, top, agent, TYPED_PRIMITIVES[agent])]
+    return ActionPlan(agent, tuple(a for a, _, _ in rows), top["mission"], version), rows
