@@ -26,6 +26,8 @@ import numpy as np
 
 from ..io.actions import read_typed_action_plans, write_typed_action_plans
 from ..io.atomic import atomic_write_text
+from ..io.errors import MissionFileError
+from ..io.text import read_text
 from ..json_ready import json_ready
 from ..model import Instance, Node
 from .disturbance import Disturbance
@@ -85,9 +87,21 @@ def read_result(json_path: str | os.PathLike, instance: Instance) -> SimResult:
     the executed action plans, which visit them, read back.
     """
     json_path = Path(json_path)
-    name = json_path.name.removesuffix(".sim.json")
-    paths = output_paths(json_path.parent, name)
-    doc = json.loads(json_path.read_text(encoding="utf-8"))
+    try:
+        doc = json.loads(read_text(json_path))
+    except json.JSONDecodeError as exc:
+        raise MissionFileError(json_path, "", exc.lineno, f"not a simulation record: {exc.msg}") from None
+    try:
+        return _result_of(json_path, doc, instance)
+    except MissionFileError:
+        raise
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:  # a record that is not whole, or edited
+        raise MissionFileError(json_path, "", None, f"not a complete simulation record ({type(exc).__name__}: "
+                                                    f"{exc})") from None
+
+
+def _result_of(json_path: Path, doc: dict, instance: Instance) -> SimResult:
+    paths = output_paths(json_path.parent, json_path.name.removesuffix(".sim.json"))
     instance = _final_instance(instance, doc)
     sorties = tuple(SortieRecord(**{k: (math.nan if v is None and k in _FLOAT_SORTIE else
                                         tuple(v) if k == "replan_phases" else v) for k, v in s.items()})
@@ -121,7 +135,7 @@ _FLOAT_SORTIE = {f.name for f in fields(SortieRecord) if f.type in ("float", flo
 
 
 def _read_csv(path: Path) -> list[dict]:
-    return list(csv.DictReader(io.StringIO(path.read_text(encoding="utf-8"))))
+    return list(csv.DictReader(io.StringIO(read_text(path))))
 
 
 def _typed_action(row: dict) -> dict:

@@ -9,11 +9,18 @@ UTF-16 text, oversized files) are refused quickly and in bounded memory.
 
 from __future__ import annotations
 
+import contextlib
+import io
+import shutil
+import tempfile
+from pathlib import Path
+
 import pytest
 from fuzzing import attempt, extreme_numbers, fuzz_settings, mutated_bytes, mutated_text, peak_memory
 from hypothesis import given
 from hypothesis import strategies as st
 from missions import (
+    DATA,
     DISTURBANCE,
     EVENTS,
     GEODETIC,
@@ -33,6 +40,7 @@ from missions import (
 )
 
 from coroute import evaluate
+from coroute.cli import main
 from coroute.io import (
     MissionFileError,
     decode_text,
@@ -48,6 +56,7 @@ from coroute.io.actions import parse_typed_action_plans, typed_action_plan_doc
 from coroute.io.emit import dump
 from coroute.io.events import events_doc, parse_events
 from coroute.sim.disturbance import parse_disturbance
+from coroute.sim.output import read_result
 
 
 def read_then_plan(target: str, text_: str) -> None:
@@ -130,6 +139,33 @@ def test_mutated_events_files(text_):
 @given(mutated_text(DISTURBANCE) | extreme_numbers(DISTURBANCE))
 def test_mutated_disturbance_files(text_):
     attempt("disturbance", lambda: parse_disturbance(text_, INSTANCE, source="fuzz.disturbance.yaml"), text_)
+
+
+def _simulation_record() -> Path:
+    """A folder of ``coroute simulate``'s outputs for the tiny mission; the path of its ``.sim.json``."""
+    out = Path(tempfile.mkdtemp(prefix="coroute-fuzz-sim-"))
+    with contextlib.redirect_stdout(io.StringIO()):
+        files = [str(DATA / f"tiny.{k}.yaml") for k in ("state", "uav", "ugv")]
+        assert main(["simulate", *files, "--seed", "1", "--out", str(out)]) == 0
+    return next(out.glob("*.sim.json"))
+
+
+SIM_RECORD = _simulation_record()
+SIM_JSON = SIM_RECORD.read_text()
+
+
+@fuzz_settings(100)
+@given(mutated_text(SIM_JSON) | extreme_numbers(SIM_JSON))
+def test_mutated_simulation_records(text_):
+    """What ``coroute plot --execution`` reads: a simulation's record, mutated, reads or is refused in one line."""
+    folder = Path(tempfile.mkdtemp(prefix="coroute-fuzz-sim-"))
+    try:
+        for path in SIM_RECORD.parent.iterdir():
+            shutil.copy(path, folder / path.name)
+        (folder / SIM_RECORD.name).write_text(text_)
+        attempt("simulation record", lambda: read_result(folder / SIM_RECORD.name, INSTANCE), text_)
+    finally:
+        shutil.rmtree(folder)
 
 
 @pytest.mark.parametrize("name", sorted(HOSTILE_FILES))
