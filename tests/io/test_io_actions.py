@@ -202,3 +202,30 @@ def test_ugv_step_along_a_road_longer_than_the_shortest_path_is_refused():
         "  - {type: move_to_location, location: {x: 50.0, y: 0.0}, ins_id: 3, aoi_id: N0, end_time: 10.0}\n", "")
     with pytest.raises(MissionFileError, match=r"<ugv>:6: actions\[1\].aoi_id: the road 'R0'-'R1' \(150 m\) is longer"):
         parse_action_plans(detour, uav_text, direct)
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ("agent: uav", "agent: ugv", r"u.yaml:3: agent: expected agent: uav in the UAV file \(got 'ugv'\)"),
+    ("mission: tiny", "mission: [tiny]", r"u.yaml:2: mission: "),
+    ("type: move_to_location, location: {x: 50.0, y: 120.0}",
+     "type: allow_land_on_UGV, location: {x: 50.0, y: 120.0}",
+     r"u.yaml:6: actions\[1\].type: unknown UAV action 'allow_land_on_UGV' \(allow_land_on_UGV is a UGV primitive\)"),
+    ("ins_id: 2,", "ins_id: 1,", r"u.yaml:6: actions\[1\].ins_id: ins_id 1 does not increase"),
+    ("aoi_id: A0", "aoi_id: A9", r"u.yaml:6: actions\[1\].aoi_id: unknown node 'A9'"),
+    ("{x: 50.0, y: 120.0}", "{x: 50.0, y: 100.0}", r"u.yaml:6: actions\[1\].location: \(x 50.0, y 100.0\) is 20.000 m"),
+    ("end_time: 13.0", "end_time: -1", r"u.yaml:6: actions\[1\].end_time: "),
+])
+def test_both_readers_refuse_a_bad_header_or_action_alike(old, new, message):
+    # The plan from the mission's start and a typed plan as it stands are read by one header and action reader.
+    from coroute.io.actions import parse_typed_action_plans
+
+    uav_text, ugv_text = dump_action_plans(tiny_instance(), tiny_plan())
+    assert old in uav_text
+    bad = uav_text.replace(old, new, 1)
+    errors = []
+    for parse in (parse_action_plans, parse_typed_action_plans):
+        with pytest.raises(MissionFileError, match=message) as info:
+            parse(tiny_instance(), bad, ugv_text, uav_source="u.yaml")
+        errors.append(str(info.value))
+    # Alike but for the primitives each takes (the typed reader also takes the replanners' emergency ones).
+    assert errors[0].split("; expected")[0] == errors[1].split("; expected")[0]
