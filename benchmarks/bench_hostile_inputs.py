@@ -2,7 +2,7 @@
 
 Usage::
 
-    flock /work/brief/bench.lock nice -n 5 python benchmarks/bench_hostile_inputs.py
+    nice -n 5 python benchmarks/bench_hostile_inputs.py
     python benchmarks/bench_hostile_inputs.py --code /path/to/other/checkout --tag before
 
 The files are the fuzz suite's hostile corpus (``tests/fuzz/missions.py``: alias bombs,

@@ -2,7 +2,7 @@
 
 Usage::
 
-    flock /work/brief/bench.lock nice -n 5 python benchmarks/bench_time_limits.py
+    nice -n 5 python benchmarks/bench_time_limits.py
     python benchmarks/bench_time_limits.py --solvers toursplit,greedy --limits 2 --instances 1
 
 Every installed solver (``--solvers``, default all) runs with ``stop=TimeLimit(L)`` for each
