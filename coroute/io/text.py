@@ -15,6 +15,7 @@ from .errors import MissionFileError
 #: Largest file read, in bytes (and largest document parsed, in characters): mission files
 #: with ten thousand nodes are a few megabytes.
 MAX_DOCUMENT_CHARS = 64 * 2**20
+_CHUNK = 2**20
 
 
 def read_text(path: str | os.PathLike) -> str:
@@ -33,13 +34,26 @@ def read_text(path: str | os.PathLike) -> str:
     source = os.fspath(path)
     try:
         with open(path, "rb") as handle:
-            data = handle.read(MAX_DOCUMENT_CHARS + 1)
+            data = _read_at_most(handle, MAX_DOCUMENT_CHARS + 1)
     except ValueError as exc:  # "embedded null byte": a path no file system accepts
         raise MissionFileError(source, "", None, f"cannot be opened: {exc}") from None
     if len(data) > MAX_DOCUMENT_CHARS:
         raise MissionFileError(source, "", None, f"is larger than {MAX_DOCUMENT_CHARS // 2**20} MiB, the most "
                                                  "coroute reads (is it the right file?)")
     return decode_text(data, source)
+
+
+def _read_at_most(handle, limit: int) -> bytes:
+    """Up to ``limit`` bytes of ``handle``, in chunks: ``handle.read(limit)`` would allocate the
+    whole limit (64 MiB) up front for every file, however small."""
+    chunks, size = [], 0
+    while size < limit:
+        chunk = handle.read(min(_CHUNK, limit - size))
+        if not chunk:
+            break
+        chunks.append(chunk)
+        size += len(chunk)
+    return b"".join(chunks)
 
 
 def decode_text(data: bytes, source: str | os.PathLike = "<bytes>") -> str:
