@@ -784,8 +784,10 @@ class Manager:
         ugv_state = ugv_place(inst, ugv["x"], ugv["y"], ugv_cur.ins_id if ugv_cur is not None else None)
         energy = min(inst.uav.battery_j, max(0.0, uav["energy_j"] if uav["energy_j"] is not None
                                              else inst.uav.battery_j))
-        if uav["airborne"]:
-            elapsed = now - led.open_sortie.takeoff_s if led.open_sortie is not None else 0.0
+        # A landing's completion can come before the telemetry that shows the UAV down: the
+        # ledger's closed sortie is the later word (a replanner asked at that landing needs it docked).
+        if uav["airborne"] and led.open_sortie is not None:
+            elapsed = now - led.open_sortie.takeoff_s
             uav_state = Airborne(uav["x"], uav["y"], energy, max(0.0, elapsed),
                                  uav_cur.ins_id if uav_cur is not None else None)
         elif led.grounded_id is not None:

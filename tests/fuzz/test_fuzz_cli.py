@@ -247,11 +247,12 @@ def test_mission_command_lines(case):
     run_checked("cli mission", case)
 
 
-@pytest.mark.xfail(strict=True, raises=ValueError, reason="the mission manager fires rarp at the last landing "
-                   "with a live state still airborne and no landing ahead (PlanStateError, a traceback)")
 def test_a_mission_run_with_rarp():
-    run_in_process(["mission", "run", STATE, "--replanner", "rarp", "--solver", "greedy", "--time-scale", "1000",
-                    "--quiet", "--no-web", "--out", str(ROOT / f"out-{next(_fresh)}")])
+    """RARP asked at a landing whose completion came before the telemetry showing the UAV down
+    (it was a PlanStateError traceback: the live state still said airborne)."""
+    code, err = run_in_process(["mission", "run", STATE, "--replanner", "rarp", "--solver", "greedy", "--time-scale",
+                                "1000", "--quiet", "--no-web", "--out", str(ROOT / f"out-{next(_fresh)}")])
+    assert code == 0, err  # the tiny mission completes
 
 
 @fuzz_settings(25)
