@@ -109,6 +109,21 @@ def time_limit_of(stop: StoppingCriterion | None) -> float | None:
     return _tightest(stop, TimeLimit, lambda c: c.seconds)
 
 
+def less_time(stop: StoppingCriterion | None, spent_s: float) -> StoppingCriterion | None:
+    """``stop`` with ``spent_s`` seconds taken off every :class:`TimeLimit` in it (through :class:`AnyOf`).
+
+    The time already spent before a solver starts (loading it) is thus counted against its limit;
+    a limit never goes below zero. Other criteria are returned as they are.
+    """
+    if spent_s <= 0.0:
+        return stop
+    if isinstance(stop, TimeLimit):
+        return TimeLimit(max(0.0, stop.seconds - spent_s))
+    if isinstance(stop, AnyOf):
+        return AnyOf(*(less_time(c, spent_s) for c in stop.criteria))
+    return stop
+
+
 def iteration_limit_of(stop: StoppingCriterion | None) -> int | None:
     """The tightest :class:`IterationLimit` inside ``stop`` (for backends that size a search by it), or None."""
     return _tightest(stop, IterationLimit, lambda c: c.iterations)
@@ -374,7 +389,11 @@ def solve(
         Re-scored by the evaluator, whatever the solver reported.
     """
     name = solver or default_solver()
-    result = get_solver(name)(instance, seed=seed, stop=stop, **params)
+    started = time.perf_counter()
+    run = get_solver(name)
+    # A time limit counts from this call: loading the plugin (torch, a checkpoint's module, numba
+    # caches) comes out of the solver's own budget, so the call returns near the limit.
+    result = run(instance, seed=seed, stop=less_time(stop, time.perf_counter() - started), **params)
     rescored = SolveResult.of(
         instance, result.plan, solver=name, runtime_s=result.runtime_s, seed=seed,
         lower_bound_s=result.lower_bound_s, timed_out=result.status == Status.TIMEOUT,
