@@ -154,7 +154,9 @@ def test_datagrams_of_another_mission_or_not_of_the_protocol_are_ignored():
             (got,) = await receive(b, 1)
             assert got["outcome"] == "mine"
             await asyncio.sleep(0.05)
-            assert b.stats.foreign == 1 and b.stats.malformed == 1
+            # The other mission's message is never acknowledged, so its sender may retransmit it
+            # (every ~0.05 s wall at 10x) before the check: each copy is ignored, none delivered.
+            assert b.stats.foreign >= 1 and b.stats.malformed == 1 and b.stats.received == 1
         finally:
             a.close()
             b.close()
