@@ -16,12 +16,17 @@ import math
 MAX_SEED = 2**31 - 1
 
 
+def _number(text: str, what: str = "a number") -> float:
+    """``text`` as a float, or the one-line error that says it should be ``what``."""
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected {what} (got {text!r})") from None
+
+
 def positive(text: str) -> float:
     """A finite number above 0 (a length, an altitude, a rate)."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number (got {text!r})") from None
+    value = _number(text)
     if not math.isfinite(value) or value <= 0:
         raise argparse.ArgumentTypeError(f"must be a finite number above 0 (got {text!r})")
     return value
@@ -29,10 +34,7 @@ def positive(text: str) -> float:
 
 def seconds(text: str) -> float:
     """A time limit: a finite number of seconds above 0 (``nan``, ``inf`` and negatives refused)."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of seconds (got {text!r})") from None
+    value = _number(text, "a number of seconds")
     if not math.isfinite(value) or value <= 0:
         raise argparse.ArgumentTypeError(f"must be a finite number of seconds above 0 (got {text!r})")
     return value
@@ -61,10 +63,7 @@ seed = integer(0, MAX_SEED)
 
 def non_negative(text: str) -> float:
     """A finite number >= 0 (a tolerance)."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number (got {text!r})") from None
+    value = _number(text)
     if not math.isfinite(value) or value < 0:
         raise argparse.ArgumentTypeError(f"must be a finite number >= 0 (got {text!r})")
     return value
@@ -72,10 +71,7 @@ def non_negative(text: str) -> float:
 
 def probability(text: str) -> float:
     """A probability of a fault: a number from 0 up to, not including, 1."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number (got {text!r})") from None
+    value = _number(text)
     if not 0.0 <= value < 1.0:
         raise argparse.ArgumentTypeError(f"must be a number from 0 up to 1, 1 excluded (got {text!r})")
     return value
