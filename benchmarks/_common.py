@@ -5,9 +5,12 @@ The scripts run as ``python benchmarks/<script>.py``, so this module is imported
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import fcntl
 import io
 import math
+import os
 from pathlib import Path
 
 from coroute.bench.run import machine_tag
@@ -16,7 +19,8 @@ from coroute.io.atomic import atomic_write_text
 ROOT = Path(__file__).resolve().parent.parent
 SUITES = ROOT / "instances" / "paper"
 
-__all__ = ["ROOT", "SUITES", "finite_float", "load_instance", "machine_tag", "read_csv", "write_atomic", "write_csv"]
+__all__ = ["ROOT", "SUITES", "finite_float", "load_instance", "locked", "machine_tag", "read_csv", "write_atomic",
+           "write_csv"]
 
 
 def load_instance(suite: str, k: int):
@@ -60,3 +64,18 @@ def finite_float(value) -> float | None:
     except (TypeError, ValueError):
         return None
     return x if math.isfinite(x) else None
+
+
+@contextlib.contextmanager
+def locked(path: str | os.PathLike | None):
+    """Hold an exclusive ``flock`` on ``path`` for the duration (no lock when None), so that timed
+    runs of scripts sharing one lock file take turns (and interleave between instances)."""
+    if path is None:
+        yield
+        return
+    with open(path, "a") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)

@@ -18,7 +18,6 @@ written after every instance.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import datetime
 import platform
 import statistics
@@ -27,7 +26,7 @@ import time
 from pathlib import Path
 
 import yaml
-from _common import read_csv, write_atomic, write_csv
+from _common import locked, read_csv, write_atomic, write_csv
 
 from coroute.evaluate import evaluate
 from coroute.generate import paper
@@ -181,23 +180,6 @@ def _markdown(args, rows: list[dict]) -> str:
     return "\n".join(lines) + "\n", summary
 
 
-@contextlib.contextmanager
-def _locked(path: str | None):
-    """Hold an exclusive ``flock`` on ``path`` (no lock when None): one instance at a time, so
-    that other timed benchmarks sharing the lock interleave between instances."""
-    if path is None:
-        yield
-        return
-    import fcntl
-
-    with open(path, "a") as handle:
-        fcntl.flock(handle, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(handle, fcntl.LOCK_UN)
-
-
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", default="U15G5")
@@ -231,7 +213,7 @@ def main(argv=None) -> int:
         if paper_name(args.size, seed) in done:
             continue
         date = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
-        with _locked(args.lock):
+        with locked(args.lock):
             row, plan, trace = _solve_one(args, seed, machine, date)
         rows.append(row)
         traces += trace

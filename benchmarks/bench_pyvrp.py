@@ -52,8 +52,8 @@ from statistics import mean
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import ROOT, finite_float, machine_tag, read_csv, write_atomic, write_csv  # noqa: E402
-from bench_scaling import commit, turn  # noqa: E402
+from _common import ROOT, finite_float, locked, machine_tag, read_csv, write_atomic, write_csv  # noqa: E402
+from bench_scaling import commit  # noqa: E402
 
 from coroute import UAV, UGV, Instance, Node, Plan, Recharge, Sortie, evaluate  # noqa: E402
 from coroute.generate import FEET_M  # noqa: E402
@@ -152,7 +152,7 @@ def run(sizes, seeds, budgets, solvers, rerun: bool, csv: Path, lock: Path | Non
                     key = (instance.name, f"{budget:g}", solver)
                     if key in rows and not rerun:
                         continue
-                    with turn(lock):
+                    with locked(lock):
                         load1 = os.getloadavg()[0]
                         started = time.perf_counter()
                         if solver == "pyvrp":

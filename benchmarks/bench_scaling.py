@@ -37,8 +37,6 @@ an interrupted run resumes) and ``benchmarks/results/toursplit_scaling.md``.
 from __future__ import annotations
 
 import argparse
-import contextlib
-import fcntl
 import math
 import os
 import subprocess
@@ -49,7 +47,7 @@ from pathlib import Path
 from statistics import mean
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import ROOT, finite_float, load_instance, machine_tag, read_csv, write_atomic, write_csv  # noqa: E402
+from _common import ROOT, finite_float, load_instance, locked, machine_tag, read_csv, write_atomic, write_csv  # noqa: E402
 from bench_toursplit import references, warm_up  # noqa: E402
 
 from coroute.bench.best_known import read_best_known_dir  # noqa: E402
@@ -60,20 +58,6 @@ SIZES = ("U15G5", "U30G10", "U45G15", "U60G20", "U75G25", "U150G28", "U300G28")
 BUDGETS = (1.0, 4.0, 16.0, 64.0)
 FIELDS = ("label", "suite", "instance", "budget_s", "seed", "mission_time_s", "iterations", "runtime_s",
           "iterations_per_s", "load1", "commit", "machine", "mode")
-
-
-@contextlib.contextmanager
-def turn(lock: Path | None):
-    """Hold an exclusive ``flock`` on ``lock`` (when given) for the duration: one timed run at a time."""
-    if lock is None:
-        yield
-        return
-    with open(lock, "a") as handle:
-        fcntl.flock(handle, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(handle, fcntl.LOCK_UN)
 
 
 def commit() -> str:
@@ -110,7 +94,7 @@ def run(label: str, sizes, budgets, first: int, first_long: int, seed: int, csv:
             if not wanted:
                 continue
             longest = max(wanted)
-            with turn(lock):
+            with locked(lock):
                 load1 = os.getloadavg()[0]
                 started = time.perf_counter()
                 result = solve(instance, seed=seed, stop=TimeLimit(longest))
