@@ -245,19 +245,23 @@ class Renumbering:
         return Replan(renamed(uav), renamed(ugv), changed=True, info={"renamed": len(fresh)})
 
 
-def test_a_replanners_answer_in_flight_is_dispatched_and_taken_in(state, tmp_path):
-    cfg = config(state, Disturbance.paper(state.instance.uav.speed_mps))
-
+def run_with_replanner(state, cfg, tmp_path, replanner):
+    """The mission run by a manager that asks ``replanner`` (not passive) and two agents, to its end."""
     async def main():
         manager = Manager(state, cfg, tmp_path)
-        manager.replanner, manager.passive = Renumbering(), False
+        manager.replanner, manager.passive = replanner, False
         task = await manager.start()
         _, tasks = await start_agents(manager.port, tmp_path)
         result = await asyncio.wait_for(task, TIMEOUT_S)
         await asyncio.wait(tasks.values(), timeout=5.0)
         return result
 
-    result = asyncio.run(asyncio.wait_for(main(), 2 * TIMEOUT_S))
+    return asyncio.run(asyncio.wait_for(main(), 2 * TIMEOUT_S))
+
+
+def test_a_replanners_answer_in_flight_is_dispatched_and_taken_in(state, tmp_path):
+    cfg = config(state, Disturbance.paper(state.instance.uav.speed_mps))
+    result = run_with_replanner(state, cfg, tmp_path, Renumbering())
     assert_accounts(result, tmp_path, state.pending)
     (changed,) = [e for e in result.events if e.info.get("changed")]
     assert changed.info["version"] == 1 and changed.info["replan_info"]["renamed"] > 0
@@ -289,16 +293,8 @@ class Confused(Renumbering):
 
 
 def test_a_replanners_answer_that_breaks_the_id_rule_is_refused(state, tmp_path):
-    async def main():
-        manager = Manager(state, config(state, Disturbance.paper(state.instance.uav.speed_mps)), tmp_path)
-        manager.replanner, manager.passive = Confused(), False
-        task = await manager.start()
-        _, tasks = await start_agents(manager.port, tmp_path)
-        result = await asyncio.wait_for(task, TIMEOUT_S)
-        await asyncio.wait(tasks.values(), timeout=5.0)
-        return result
-
-    result = asyncio.run(asyncio.wait_for(main(), 2 * TIMEOUT_S))
+    result = run_with_replanner(state, config(state, Disturbance.paper(state.instance.uav.speed_mps)), tmp_path,
+                                Confused())
     assert_accounts(result, tmp_path, state.pending)
     (refused,) = [e for e in result.events if "refused" in e.info]
     assert "is a move_to_location at" in refused.info["refused"] and refused.info["changed"] is False
