@@ -51,7 +51,7 @@ from .data import INF, VIRGIN, blank_table
 
 @njit
 def _candidates(tour, near, is_rnp, target_rnp, depot, m):
-    """``C_i`` per cut ``i`` of ``tour``: ``cand[i, :size[i]]``, without repeats.
+    """``C_i`` per cut ``i`` of ``tour``: ``cand[i, :size[i]]``, without repeats, and ``is_cand[i, r]``: ``r`` is in it.
 
     The RNPs nearest the last AOI before the cut and the first AOI after it (RNP
     targets are skipped: the UGV may pass them on its way, so they say little about
@@ -100,7 +100,11 @@ def _candidates(tour, near, is_rnp, target_rnp, depot, m):
                     cand[i, c] = r
                     c += 1
         size[i] = c
-    return cand, size
+    is_cand = np.zeros((n + 1, m), dtype=np.bool_)
+    for i in range(n + 1):
+        for c in range(size[i]):
+            is_cand[i, cand[i, c]] = True
+    return cand, size, is_cand
 
 
 @njit
@@ -131,7 +135,7 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
     arrived, departed, from_i, from_r, from_w, moved_from, reach = blank_table(n, m)
     if n == 0:
         return 0.0, (arrived, departed, from_i, from_r, from_w, moved_from, reach)
-    cand, size = _candidates(tour, near, is_rnp, target_rnp, depot, m)
+    cand, size, is_cand = _candidates(tour, near, is_rnp, target_rnp, depot, m)
     block = np.empty(n, dtype=np.int64)
     flown = np.empty(n)
     rnp_at = np.empty(n, dtype=np.int64)
@@ -211,38 +215,47 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                     n_rnp += 1
                 block[x] = t
                 flown[x] = (rnp_target_fly[r, t] if x == 0 else flown[x - 1] + target_fly[block[x - 1], t])
+                # The flight over the whole block, which every landing whose UGV route passes
+                # none of the block's RNP targets shares: the general case below, computed once.
+                whole = 0.0 + (rnp_target_fly[r, block[0]] + flown[x] - flown[0])
                 for c in range(size[j] + 1):
                     # Landing RNPs: the candidates of cut j, and the take-off RNP itself.
                     if c < size[j]:
                         s = cand[j, c]
+                    elif is_cand[j, r]:
+                        continue
                     else:
                         s = r
-                        for d in range(size[j]):
-                            if cand[j, d] == r:
-                                s = -1
-                        if s < 0:
-                            continue
                     if dead[s] == scan:
                         continue
                     # The block's flight r -> s without the RNPs the UGV passes (inlined:
                     # a call with this many array arguments costs more than the work).
-                    fly = 0.0
-                    kept = -1  # block position of the last target flown over (-1: still at r)
-                    run = 0  # first position of the current run of flown targets
+                    skips = False
                     for q in range(n_rnp):
-                        y = rnp_at[q]
-                        if not on_path[r, s, block[y]]:
-                            continue
-                        if y > run:
+                        if on_path[r, s, block[rnp_at[q]]]:
+                            skips = True
+                            break
+                    if not skips:
+                        fly = whole + rnp_target_fly[s, t]
+                    else:
+                        fly = 0.0
+                        kept = -1  # block position of the last target flown over (-1: still at r)
+                        run = 0  # first position of the current run of flown targets
+                        for q in range(n_rnp):
+                            y = rnp_at[q]
+                            if not on_path[r, s, block[y]]:
+                                continue
+                            if y > run:
+                                into = (rnp_target_fly[r, block[run]] if kept < 0
+                                        else target_fly[block[kept], block[run]])
+                                fly += into + flown[y - 1] - flown[run]
+                                kept = y - 1
+                            run = y + 1
+                        if run <= x:
                             into = rnp_target_fly[r, block[run]] if kept < 0 else target_fly[block[kept], block[run]]
-                            fly += into + flown[y - 1] - flown[run]
-                            kept = y - 1
-                        run = y + 1
-                    if run <= x:
-                        into = rnp_target_fly[r, block[run]] if kept < 0 else target_fly[block[kept], block[run]]
-                        fly += into + flown[x] - flown[run]
-                        kept = x
-                    fly += rnp_fly[r, s] if kept < 0 else rnp_target_fly[s, block[kept]]
+                            fly += into + flown[x] - flown[run]
+                            kept = x
+                        fly += rnp_fly[r, s] if kept < 0 else rnp_target_fly[s, block[kept]]
                     drive = rnp_drive[r, s]
                     energy = sortie_energy_jit(rules, fly, drive)
                     if energy > budget:
