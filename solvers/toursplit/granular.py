@@ -218,6 +218,10 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                 # The flight over the whole block, which every landing whose UGV route passes
                 # none of the block's RNP targets shares: the general case below, computed once.
                 whole = 0.0 + (rnp_target_fly[r, block[0]] + flown[x] - flown[0])
+                # A lower bound on every landing's cost: the flight through the AOIs alone
+                # (triangle inequality), with no wait; shaved by a margin far above rounding,
+                # so that a landing it skips could not have lowered its arrival.
+                floor = (base + aois + recharge_time_jit(rules, flight_energy_jit(rules, aois), virgin)) * (1.0 - 1e-9)
                 for c in range(size[j] + 1):
                     # Landing RNPs: the candidates of cut j, and the take-off RNP itself.
                     if c < size[j]:
@@ -226,7 +230,7 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                         continue
                     else:
                         s = r
-                    if dead[s] == scan:
+                    if dead[s] == scan or floor >= arrived[j, s]:
                         continue
                     # The block's flight r -> s without the RNPs the UGV passes (inlined:
                     # a call with this many array arguments costs more than the work).
