@@ -44,7 +44,7 @@ from .localsearch import improve
 from .moves import DEFAULT_ODDS, MoveOdds, block_move, odds_array
 from .polish import polish
 from .population import ElitePool
-from .split import first_difference, rows_of, sorties_of, split, split_table_of
+from .split import first_difference, rows_of, sorties_of, split_table_of
 
 #: How many candidate splits are remembered (the cache only saves time, never changes a result).
 _CACHE_SIZE = 50_000
@@ -115,10 +115,23 @@ class History:
         self.costs[:] = cost
 
 
-def finish(instance: Instance, data: SplitData, tour: np.ndarray, detours: bool) -> tuple[list, float]:
-    """The plan of ``tour``: its exact split (with UGV detours unless ``detours`` is false), polished."""
-    _, rows = split(data, tour, 0, detours)
-    return polish(instance, sorties_of(data, tour, rows))
+class Finisher:
+    """Finishes tours: the plan of each is its exact split (with UGV detours unless ``detours`` is false), polished.
+
+    Consecutive new best tours often share a prefix, so each exact split reuses the
+    previous one's table on it (equal to a fresh split, :func:`.split.split_table_of`).
+    """
+
+    def __init__(self, instance: Instance, data: SplitData, detours: bool):
+        self.instance, self.data, self.detours = instance, data, detours
+        self.tour: np.ndarray | None = None
+        self.table = None
+
+    def __call__(self, tour: np.ndarray) -> tuple[list, float]:
+        start = 0 if self.tour is None else first_difference(tour, self.tour)
+        cost, table = split_table_of(self.data, tour, 0, start, self.table, self.detours)
+        self.tour, self.table = tour, table
+        return polish(self.instance, sorties_of(self.data, tour, rows_of(self.data, cost, table)))
 
 
 def search(instance: Instance, data: SplitData, tour: np.ndarray, settings: Settings, rng: np.random.Generator,
@@ -131,6 +144,7 @@ def search(instance: Instance, data: SplitData, tour: np.ndarray, settings: Sett
     rows = pricer.rows(cost, table)
     best_tour, best_cost, best_rows = tour, cost, rows
     plan, objective, finished = None, math.inf, 0
+    finish = Finisher(instance, data, s.final_detours)
     trace: list[TracePoint] = []
 
     def consider(candidate: np.ndarray, search_cost: float, always: bool = False) -> None:
@@ -138,7 +152,7 @@ def search(instance: Instance, data: SplitData, tour: np.ndarray, settings: Sett
         nonlocal plan, objective, finished
         if not always and search_cost >= objective * (1 + s.finish_margin):
             return
-        sorties, value = finish(instance, data, candidate, s.final_detours)
+        sorties, value = finish(candidate)
         finished += 1
         if value < objective * (1 - 1e-12):
             plan, objective = sorties, value
@@ -197,8 +211,9 @@ def search(instance: Instance, data: SplitData, tour: np.ndarray, settings: Sett
             cache[key] = c
         slot = history.slot(iteration)
         if c < cost or c <= history.costs[slot]:
-            if c_table is None:  # seen before: rebuild its table
-                c, c_table = pricer.table(candidate, first_difference(candidate, tour), table)
+            if c_table is None:  # seen before: rebuild its table (the incumbent's own, when it is the incumbent)
+                same = first_difference(candidate, tour)
+                c, c_table = (cost, table) if same == n else pricer.table(candidate, same, table)
             tour, cost, table = candidate, c, c_table
             rows = pricer.rows(cost, table)
         if cost < history.costs[slot]:
