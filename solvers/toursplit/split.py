@@ -13,7 +13,11 @@ answer is the best state of the last layer.
 
 The table has ``(n + 1) x m`` states, and each is extended over the blocks that fit in
 one battery, so one split costs ``O(n * L * m^2)`` for blocks of at most ``L`` targets
-(times the few detour variants a block's RNP targets open).
+(times the few detour variants a block's RNP targets open). With detours, a landing's
+scan from a take-off stops after the last layer where a lower bound on its sorties' cost
+(the flight through the block's AOIs and back from the last one, the shortest drive, no
+wait) is below the arrival already there, and is skipped when there is none: the sorties
+it leaves out could not have lowered an arrival, so the table is the same.
 """
 
 from __future__ import annotations
@@ -111,6 +115,10 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
     rnp_ahead = np.zeros(n + 1, dtype=np.bool_)
     for p in range(n - 1, -1, -1):
         rnp_ahead[p] = rnp_ahead[p + 1] or is_rnp[tour[p]]
+    # Per layer j of the scan from one take-off: the flight through the block's AOIs alone
+    # and the recharge after flying just that (see `screened` below).
+    aoi_fly = np.empty(n + 1)
+    aoi_last = np.empty(n + 1, dtype=np.int64)
     for r in range(m):
         departed[0, r] = first_reach[r]
     first_layer = 0
@@ -148,7 +156,48 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
                 continue
             if not is_rnp[first] and flight_energy_jit(rules, rnp_target_fly[r, first]) > budget:
                 continue  # the block's first target is out of reach from r (even with no wait)
+            # With detours every landing's scan runs to the same layer while an RNP target lies
+            # ahead (a variant may open there): to the first block whose AOIs alone exceed the
+            # budget. Every sortie of such a scan costs at least `base + max(aoi_fly[j], drive)
+            # + aoi_recharge[j]` (its flight covers the AOIs, its drive is at least the shortest,
+            # with no wait; shaved by 1e-9 against rounding), so a landing whose arrivals are all
+            # already at most that bound is skipped: its scan would change nothing but `reach`,
+            # which is then set here as it would have been.
+            screened = False
+            if detours:
+                chain = 0.0
+                chain_last = -1
+                last_j = n  # the last layer evaluated
+                for j in range(i + 1, n + 1):
+                    t = tour[j - 1]
+                    if not is_rnp[t]:
+                        chain += rnp_target_fly[r, t] if chain_last < 0 else target_fly[chain_last, t]
+                        chain_last = t
+                        if flight_energy_jit(rules, chain) > budget:
+                            last_j = j - 1
+                            break
+                    aoi_fly[j] = chain
+                    aoi_last[j] = chain_last
+                if last_j == i or rnp_ahead[last_j]:
+                    screened = True
+                    for j in range(i + 1, min(last_j + 1, n) + 1):
+                        if i < reach[j]:
+                            reach[j] = i
             for s in range(m):
+                end = n  # the last layer this landing's scan may improve
+                if screened:
+                    drive = rnp_drive[r, s]
+                    end = i
+                    for j in range(last_j, i, -1):
+                        a = aoi_last[j]
+                        f = aoi_fly[j] + rnp_target_fly[s, a] if a >= 0 else rnp_fly[r, s]
+                        bound = (base + (f if f >= drive else drive)
+                                 + recharge_time_jit(rules, flight_energy_jit(rules, f), virgin))
+                        if bound * (1.0 - 1e-9) < arrived[j, s]:
+                            end = j
+                            break
+                    if end == i:
+                        continue
                 drive = rnp_drive[r, s]
                 acc = 0.0
                 last = -1
@@ -157,7 +206,7 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
                 chain_last = -1
                 n_var = 0
                 n_alive = 0
-                for j in range(i + 1, n + 1):
+                for j in range(i + 1, end + 1):
                     t = tour[j - 1]
                     if detours:
                         if i < reach[j]:
