@@ -18,7 +18,10 @@ off from a candidate or from wherever one landed; repositioning between those is
 ``O(m^2)``: ``O(n L k^2)`` per tour. It is an upper bound on the exact split without UGV
 detours, and equal to it when ``k >= m``. A block's scan stops once the flight through
 its AOIs alone exceeds the battery; a landing is dropped from the scan once it no longer
-fits (with ``P_wait <= P`` the flight to it only grows with the block).
+fits (with ``P_wait <= P`` the flight to it only grows with the block), and a landing is
+not priced where its arrival is already at most a lower bound on the block's cost (the
+flight through its AOIs and from the last one to its nearest RNP, with no wait): such a
+sortie could not lower it, so the table is the one without the bound.
 
 With ``rnp_targets``, the UAV skips the RNP targets of a block that its UGV route
 ``r -> s`` passes. The kernel keeps the block's cumulative flight over all its targets
@@ -159,6 +162,9 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
         for c in range(size[0]):
             r = cand[0, c]
             departed[0, r] = first_reach[r]
+    home = np.empty(n)  # home[t]: the flight from target t to its nearest RNP
+    for t in range(n):
+        home[t] = rnp_target_fly[nearest_rnps[t, 0], t]
     sources = np.empty(m + 1, dtype=np.int64)
     listed = np.full(m, -1, dtype=np.int64)  # listed[r] == i: r is a source of layer i
     for i in range(first_layer, n):
@@ -218,10 +224,13 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                 # The flight over the whole block, which every landing whose UGV route passes
                 # none of the block's RNP targets shares: the general case below, computed once.
                 whole = 0.0 + (rnp_target_fly[r, block[0]] + flown[x] - flown[0])
-                # A lower bound on every landing's cost: the flight through the AOIs alone
-                # (triangle inequality), with no wait; shaved by a margin far above rounding,
-                # so that a landing it skips could not have lowered its arrival.
-                floor = (base + aois + recharge_time_jit(rules, flight_energy_jit(rules, aois), virgin)) * (1.0 - 1e-9)
+                # A lower bound on every landing's cost: the flight through the AOIs and from
+                # the last one to its nearest RNP (triangle inequality), with no wait; shaved
+                # by a margin far above rounding, so that a landing it skips could not have
+                # lowered its arrival.
+                least = aois + home[last_aoi] if last_aoi >= 0 else aois
+                floor = base + least + recharge_time_jit(rules, flight_energy_jit(rules, least), virgin)
+                floor *= 1.0 - 1e-9
                 for c in range(size[j] + 1):
                     # Landing RNPs: the candidates of cut j, and the take-off RNP itself.
                     if c < size[j]:
