@@ -111,6 +111,7 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
     v_last = np.empty(n, dtype=np.int64)
     v_drive = np.empty(n)
     v_alive = np.zeros(n, dtype=np.bool_)
+    seen = np.empty(n, dtype=np.int64)
     # rnp_ahead[p]: some RNP target sits at position p or later.
     rnp_ahead = np.zeros(n + 1, dtype=np.bool_)
     for p in range(n - 1, -1, -1):
@@ -206,33 +207,49 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
                 chain_last = -1
                 n_var = 0
                 n_alive = 0
+                n_seen = 0  # the block's RNP targets so far: seen[:n_seen]
                 for j in range(i + 1, end + 1):
                     t = tour[j - 1]
                     if detours:
-                        if i < reach[j]:
-                            reach[j] = i
-                        if not is_rnp[t]:
-                            chain += rnp_target_fly[r, t] if chain_last < 0 else target_fly[chain_last, t]
-                            chain_last = t
-                            if flight_energy_jit(rules, chain) > budget:
-                                break
-                        elif not on_path[r, s, t]:
+                        if not screened:  # (screened: reach is set, and the scan ends before the break)
+                            if i < reach[j]:
+                                reach[j] = i
+                            if not is_rnp[t]:
+                                chain += rnp_target_fly[r, t] if chain_last < 0 else target_fly[chain_last, t]
+                                chain_last = t
+                                if flight_energy_jit(rules, chain) > budget:
+                                    break
+                        if is_rnp[t] and not on_path[r, s, t]:
                             # A new variant: the UGV detours through t. Its flight so far
                             # skips what its two road paths cover; t itself is skipped below.
                             w = target_rnp[t]
-                            w_acc, w_last = 0.0, -1
-                            for p in range(i, j - 1):
-                                u = tour[p]
-                                if is_rnp[u] and (on_path[r, w, u] or on_path[w, s, u]):
-                                    continue
-                                w_acc += rnp_target_fly[r, u] if w_last < 0 else target_fly[w_last, u]
-                                w_last = u
+                            # When the detour covers the same RNP targets of the block so far as
+                            # the shortest path, its flight so far is the plain one (the same sums).
+                            same = alive
+                            for q in range(n_seen if alive else 0):
+                                u = seen[q]
+                                if (on_path[r, w, u] or on_path[w, s, u]) != on_path[r, s, u]:
+                                    same = False
+                                    break
+                            if same:
+                                w_acc, w_last = acc, last
+                            else:
+                                w_acc, w_last = 0.0, -1
+                                for p in range(i, j - 1):
+                                    u = tour[p]
+                                    if is_rnp[u] and (on_path[r, w, u] or on_path[w, s, u]):
+                                        continue
+                                    w_acc += rnp_target_fly[r, u] if w_last < 0 else target_fly[w_last, u]
+                                    w_last = u
                             if flight_energy_jit(rules, w_acc) <= budget:
                                 v_w[n_var], v_acc[n_var], v_last[n_var] = w, w_acc, w_last
                                 v_drive[n_var] = rnp_drive[r, w] + rnp_drive[w, s]
                                 v_alive[n_var] = True
                                 n_var += 1
                                 n_alive += 1
+                        if is_rnp[t]:
+                            seen[n_seen] = t
+                            n_seen += 1
                     if alive:
                         if not (is_rnp[t] and on_path[r, s, t]):
                             acc += rnp_target_fly[r, t] if last < 0 else target_fly[last, t]
