@@ -162,6 +162,18 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
         for c in range(size[0]):
             r = cand[0, c]
             departed[0, r] = first_reach[r]
+    # The tour's legs, read once (target_fly is large and its rows far apart): leg[p] flies
+    # tour[p - 1] -> tour[p], aoi_leg[p] the last AOI before p -> tour[p].
+    leg = np.empty(n)
+    aoi_leg = np.empty(n)
+    previous_aoi = -1
+    for p in range(n):
+        if p > 0:
+            leg[p] = target_fly[tour[p - 1], tour[p]]
+        if previous_aoi >= 0:
+            aoi_leg[p] = target_fly[previous_aoi, tour[p]]
+        if not is_rnp[tour[p]]:
+            previous_aoi = tour[p]
     home = np.empty(n)  # home[t]: the flight from target t to its nearest RNP
     for t in range(n):
         home[t] = rnp_target_fly[nearest_rnps[t, 0], t]
@@ -212,7 +224,7 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                 if i < reach[j]:
                     reach[j] = i
                 if not is_rnp[t]:
-                    aois += rnp_target_fly[r, t] if last_aoi < 0 else target_fly[last_aoi, t]
+                    aois += rnp_target_fly[r, t] if last_aoi < 0 else aoi_leg[j - 1]
                     last_aoi = t
                     if flight_energy_jit(rules, aois) > budget:
                         break
@@ -220,7 +232,7 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                     rnp_at[n_rnp] = x
                     n_rnp += 1
                 block[x] = t
-                flown[x] = (rnp_target_fly[r, t] if x == 0 else flown[x - 1] + target_fly[block[x - 1], t])
+                flown[x] = rnp_target_fly[r, t] if x == 0 else flown[x - 1] + leg[j - 1]
                 # The flight over the whole block, which every landing whose UGV route passes
                 # none of the block's RNP targets shares: the general case below, computed once.
                 whole = 0.0 + (rnp_target_fly[r, block[0]] + flown[x] - flown[0])
