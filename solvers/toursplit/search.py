@@ -22,8 +22,9 @@ every other time and while the pool is small, from the best tour kicked (a block
 and a large ruin).
 
 Every new best tour that may beat the best plan so far is *finished*: split exactly
-(with detours unless they are off) and polished (:mod:`.polish`), and the result kept if
-it is the best plan yet. What the search returns is that plan, so that for one seed the
+(with detours unless they are off; the table of the last finished tour is reused on their
+common prefix) and polished (:mod:`.polish`), and the result kept if it is the best plan
+yet. What the search returns is that plan, so that for one seed the
 plan after ``N`` iterations is never worse than after fewer: the anytime property.
 """
 
@@ -128,6 +129,7 @@ class Finisher:
         self.table = None
 
     def __call__(self, tour: np.ndarray) -> tuple[list, float]:
+        """The polished plan of ``tour`` and its mission time (:func:`.polish.polish`'s result)."""
         start = 0 if self.tour is None else first_difference(tour, self.tour)
         cost, table = split_table_of(self.data, tour, 0, start, self.table, self.detours)
         self.tour, self.table = tour, table
