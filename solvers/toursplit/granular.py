@@ -243,7 +243,8 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                 least = aois + home[last_aoi] if last_aoi >= 0 else aois
                 floor = base + least + recharge_time_jit(rules, flight_energy_jit(rules, least), virgin)
                 floor *= 1.0 - 1e-9
-                for c in range(size[j] + 1):
+                # (Layers before `start` are final, copied from the incumbent: nothing to price.)
+                for c in range(size[j] + 1 if j >= start else 0):
                     # Landing RNPs: the candidates of cut j, and the take-off RNP itself.
                     if c < size[j]:
                         s = cand[j, c]
