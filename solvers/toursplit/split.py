@@ -189,7 +189,7 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
                 if screened:
                     drive = rnp_drive[r, s]
                     end = i
-                    for j in range(last_j, i, -1):
+                    for j in range(last_j, max(i, reuse), -1):  # (layers up to reuse are final)
                         a = aoi_last[j]
                         f = aoi_fly[j] + rnp_target_fly[s, a] if a >= 0 else rnp_fly[r, s]
                         bound = (base + (f if f >= drive else drive)
