@@ -10,8 +10,10 @@ other checkout a plain source tree (no install needed), then run from this repos
 ``plans`` runs greedy, toursplit (IterationLimit(300)), maini, ortools (IterationLimit(30)) and
 exact on the first paper instances, rarp and field, each with a full and a 40 % start, in both
 checkouts, and lists every run whose plan or mission time (to the bit) differs. ``speed`` runs
-toursplit on U30G10's first 5 instances (IterationLimit(2000), seed 0) in both, alternately,
-and prints the CPU seconds of each round and the median ratio. Each checkout runs in a
+toursplit on U30G10's first 5 instances (IterationLimit(2000), seed 0; ``--suite``,
+``--first`` and ``--iterations`` change them; the instances are this checkout's) in both,
+alternately, and prints the CPU seconds of each round and the median ratio (for a fixed
+number of iterations, the inverse ratio of iterations per second). Each checkout runs in a
 subprocess of this interpreter with its own ``coroute`` and ``coroute_solvers`` first on the path.
 """
 
@@ -65,19 +67,23 @@ import sys, time
 from coroute import IterationLimit
 from coroute.io import read_state
 from coroute_solvers.toursplit import solve
-insts = [read_state(f"{sys.argv[1]}/instances/paper/U30G10/U30G10-{k:04d}.yaml") for k in range(5)]
+suite, first, iterations = sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
+insts = [read_state(f"{sys.argv[5]}/instances/paper/{suite}/{suite}-{k:04d}.yaml") for k in range(first)]
 solve(insts[0], seed=0, stop=IterationLimit(20))  # compile (or load) the kernels first
 started = time.process_time()
-objectives = [solve(i, seed=0, stop=IterationLimit(2000)).objective_s for i in insts]
+objectives = [solve(i, seed=0, stop=IterationLimit(iterations)).objective_s for i in insts]
 print(time.process_time() - started, repr(objectives))
 '''
 
 
-def run_in(tree: Path, code: str, paths: Path) -> str:
-    """Run ``code`` with ``tree``'s coroute and solvers first on the path; its stdout."""
+def run_in(tree: Path, code: str, paths: Path, *args: str) -> str:
+    """Run ``code`` (arguments: ``tree``, then ``args``) with ``tree``'s coroute and solvers first on the path.
+
+    Returns its stdout.
+    """
     env = {**os.environ, "PYTHONPATH": str(paths)}
     # cwd: python -c puts the working directory first on the path, ahead of PYTHONPATH.
-    done = subprocess.run([sys.executable, "-c", code, str(tree)], env=env, cwd=paths, capture_output=True,
+    done = subprocess.run([sys.executable, "-c", code, str(tree), *args], env=env, cwd=paths, capture_output=True,
                           text=True, check=True, timeout=6 * 3600)
     return done.stdout
 
@@ -95,6 +101,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("what", choices=("plans", "speed"))
     parser.add_argument("other", type=Path, help="the other checkout's source tree")
     parser.add_argument("--rounds", type=int, default=4, help="speed: rounds per checkout")
+    parser.add_argument("--suite", default="U30G10", help="speed: the paper suite (default U30G10)")
+    parser.add_argument("--first", type=int, default=5, help="speed: its first N instances (default 5)")
+    parser.add_argument("--iterations", type=int, default=2000, help="speed: toursplit's IterationLimit (default 2000)")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         trees = {"other": (args.other, path_folder(args.other, Path(tmp) / "other")),
@@ -113,7 +122,8 @@ def main(argv: list[str] | None = None) -> int:
         for r in range(args.rounds):
             for name in (list(trees) if r % 2 == 0 else list(trees)[::-1]):
                 tree, paths = trees[name]
-                cpu, objective = run_in(tree, SPEED, paths).split(" ", 1)
+                out = run_in(tree, SPEED, paths, args.suite, str(args.first), str(args.iterations), str(HERE))
+                cpu, objective = out.split(" ", 1)
                 seconds[name].append(float(cpu))
                 objectives[name] = objective.strip()
                 print(f"round {r} {name}: {float(cpu):.3f} s CPU", flush=True)
