@@ -346,3 +346,454 @@ instances:
       - A2
       end: R10
       ugv_route: []
+  U60G20-0002:
+    mission_time_s: 24027.47062526801
+    mission_time_min: 400.45784375446686
+    lower_bound_s: 22759.93105443604
+    status: timeout
+    solver: toursplit
+    bound_by: exact
+    version: exact-3 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
+    runtime_s: 957.127
+    time_limit_s: 1200.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-25T07:18:46Z'
+    plan:
+    - start: R20
+      visits:
+      - A58
+      - A32
+      - A9
+      - A12
+      - A57
+      - A45
+      - A54
+      end: R27
+      ugv_route:
+      - R20
+      - N21
+      - R22
+      - N23
+      - R24
+      - R25
+      - N26
+      - R27
+    - start: R27
+      visits:
+      - A38
+      - A15
+      - A18
+      - A7
+      end: R27
+      ugv_route: []
+    - start: R27
+      visits:
+      - A43
+      - A36
+      - A48
+      - A51
+      - A34
+      - A41
+      - A24
+      - A40
+      - A16
+      end: R2
+      ugv_route:
+      - R27
+      - N26
+      - R25
+      - R24
+      - N23
+      - R22
+      - N21
+      - R20
+      - N19
+      - R18
+      - N0
+      - R1
+      - R2
+    - start: R2
+      visits:
+      - A0
+      - A6
+      - A20
+      - A4
+      - A37
+      - A59
+      end: R17
+      ugv_route:
+      - R2
+      - R1
+      - N0
+      - R7
+      - R8
+      - N9
+      - N10
+      - R11
+      - R12
+      - N13
+      - R14
+      - R15
+      - R16
+      - R17
+    - start: R17
+      visits:
+      - A10
+      - A27
+      - A56
+      end: R17
+      ugv_route: []
+    - start: R17
+      visits:
+      - A52
+      - A26
+      - A42
+      - A25
+      - A14
+      - A33
+      - A2
+      - A39
+      end: R14
+      ugv_route:
+      - R17
+      - R16
+      - R15
+      - R14
+    - start: R14
+      visits:
+      - A35
+      - A55
+      end: R14
+      ugv_route: []
+    - start: R14
+      visits:
+      - A30
+      - A1
+      - A29
+      - A49
+      - A23
+      - A53
+      - A21
+      - A13
+      - A22
+      end: R4
+      ugv_route:
+      - R14
+      - N13
+      - R12
+      - R11
+      - N10
+      - N9
+      - R8
+      - R7
+      - N0
+      - R1
+      - R2
+      - R3
+      - R4
+    - start: R4
+      visits:
+      - A47
+      - A17
+      - A31
+      end: R6
+      ugv_route:
+      - R4
+      - R5
+      - R6
+    - start: R6
+      visits:
+      - A11
+      - A28
+      end: R6
+      ugv_route: []
+    - start: R6
+      visits:
+      - A46
+      end: R6
+      ugv_route: []
+    - start: R6
+      visits:
+      - A3
+      - A44
+      - A5
+      - A8
+      - A50
+      - A19
+      end: R20
+      ugv_route:
+      - R6
+      - R5
+      - R4
+      - R3
+      - R2
+      - R1
+      - N0
+      - R18
+      - N19
+      - R20
+  U60G20-0003:
+    mission_time_s: 20231.351392548808
+    mission_time_min: 337.18918987581344
+    lower_bound_s: 20116.866224667672
+    status: timeout
+    solver: exact
+    bound_by: exact
+    version: exact-3 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
+    runtime_s: 1204.903
+    time_limit_s: 1200.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-25T07:34:43Z'
+    plan:
+    - start: R10
+      visits:
+      - A16
+      - A20
+      - A24
+      - A50
+      - A51
+      - A5
+      - A56
+      - A47
+      - A28
+      end: R27
+      ugv_route:
+      - R10
+      - R0
+      - R24
+      - R27
+    - start: R27
+      visits:
+      - A49
+      - A42
+      - A57
+      - A48
+      - A4
+      end: R24
+      ugv_route: []
+    - start: R24
+      visits:
+      - A9
+      - A31
+      end: R22
+      ugv_route: []
+    - start: R22
+      visits:
+      - A19
+      - A58
+      - A54
+      - A33
+      end: R19
+      ugv_route: []
+    - start: R19
+      visits:
+      - A41
+      - A40
+      - A3
+      - A34
+      - A43
+      - A55
+      end: R3
+      ugv_route: []
+    - start: R3
+      visits:
+      - A43
+      - A26
+      - A11
+      - A27
+      - A8
+      - A10
+      - A25
+      - A13
+      end: R6
+      ugv_route: []
+    - start: R6
+      visits:
+      - A59
+      - A45
+      - A35
+      - A12
+      - A17
+      - A39
+      - A44
+      - A29
+      - A32
+      - A53
+      - A37
+      end: R9
+      ugv_route:
+      - R6
+      - R0
+      - R9
+    - start: R9
+      visits:
+      - A15
+      - A18
+      - A0
+      - A36
+      - A2
+      - A6
+      - A14
+      - A23
+      - A38
+      - A7
+      end: R17
+      ugv_route:
+      - R9
+      - R8
+      - R17
+    - start: R17
+      visits:
+      - A52
+      - A21
+      - A46
+      - A22
+      - A30
+      end: R17
+      ugv_route: []
+    - start: R17
+      visits:
+      - A1
+      end: R17
+      ugv_route:
+      - R17
+      - R11
+      - R17
+  U60G20-0004:
+    mission_time_s: 21783.750059975
+    mission_time_min: 363.0625009995833
+    lower_bound_s: 21783.750059975
+    status: optimal
+    solver: exact
+    bound_by: exact
+    version: exact-3 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
+    runtime_s: 612.962
+    time_limit_s: 1200.0
+    machine: vm (x86_64, CPython 3.11.7)
+    date: '2026-12-25T07:54:52Z'
+    plan:
+    - start: R1
+      visits:
+      - A11
+      - A14
+      end: R27
+      ugv_route:
+      - R1
+      - R21
+      - R27
+    - start: R27
+      visits:
+      - A50
+      - A44
+      - A41
+      - A58
+      - A52
+      - A10
+      - A45
+      - A47
+      - A36
+      end: R27
+      ugv_route:
+      - R27
+      - R21
+      - R27
+    - start: R27
+      visits:
+      - A12
+      - A6
+      - A23
+      - A53
+      - A15
+      - A7
+      - A31
+      - A57
+      - A59
+      end: R23
+      ugv_route:
+      - R27
+      - R23
+      - R22
+      - R23
+    - start: R23
+      visits:
+      - A2
+      - A56
+      - A18
+      - A34
+      - A55
+      - A32
+      - A13
+      - A19
+      end: R6
+      ugv_route:
+      - R23
+      - R4
+      - R6
+    - start: R6
+      visits:
+      - A25
+      - A43
+      - A3
+      - A27
+      - A38
+      end: R6
+      ugv_route: []
+    - start: R6
+      visits:
+      - A46
+      - A16
+      - A1
+      - A0
+      - A29
+      - A21
+      - A24
+      - A54
+      - A8
+      end: R11
+      ugv_route:
+      - R6
+      - R4
+      - R11
+    - start: R11
+      visits:
+      - A39
+      - A20
+      - A17
+      - A40
+      - A42
+      - A9
+      - A4
+      - A49
+      - A33
+      end: R17
+      ugv_route: []
+    - start: R17
+      visits:
+      - A37
+      - A26
+      - A28
+      - A30
+      end: R17
+      ugv_route:
+      - R17
+      - R14
+      - R17
+    - start: R17
+      visits:
+      - A22
+      end: R17
+      ugv_route:
+      - R17
+      - R14
+      - R17
+    - start: R17
+      visits:
+      - A48
+      - A51
+      - A35
+      - A5
+      end: R13
+      ugv_route: []
