@@ -234,7 +234,8 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
                 block[x] = t
                 flown[x] = rnp_target_fly[r, t] if x == 0 else flown[x - 1] + leg[j - 1]
                 # The flight over the whole block, which every landing whose UGV route passes
-                # none of the block's RNP targets shares: the general case below, computed once.
+                # none of the block's RNP targets shares: the general case below, computed once
+                # and written as that case sums it (from 0.0), so the floats are the same.
                 whole = 0.0 + (rnp_target_fly[r, block[0]] + flown[x] - flown[0])
                 # A lower bound on every landing's cost: the flight through the AOIs and from
                 # the last one to its nearest RNP (triangle inequality), with no wait; shaved

@@ -117,7 +117,7 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
     for p in range(n - 1, -1, -1):
         rnp_ahead[p] = rnp_ahead[p + 1] or is_rnp[tour[p]]
     # Per layer j of the scan from one take-off: the flight through the block's AOIs alone
-    # and the recharge after flying just that (see `screened` below).
+    # and the last of those AOIs (-1: none yet), for the landings' screen (`screened` below).
     aoi_fly = np.empty(n + 1)
     aoi_last = np.empty(n + 1, dtype=np.int64)
     for r in range(m):
@@ -159,11 +159,12 @@ def split_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path, i
                 continue  # the block's first target is out of reach from r (even with no wait)
             # With detours every landing's scan runs to the same layer while an RNP target lies
             # ahead (a variant may open there): to the first block whose AOIs alone exceed the
-            # budget. Every sortie of such a scan costs at least `base + max(aoi_fly[j], drive)
-            # + aoi_recharge[j]` (its flight covers the AOIs, its drive is at least the shortest,
-            # with no wait; shaved by 1e-9 against rounding), so a landing whose arrivals are all
-            # already at most that bound is skipped: its scan would change nothing but `reach`,
-            # which is then set here as it would have been.
+            # budget. Every sortie of such a scan landing at s costs at least `base + max(f, drive)
+            # + recharge(f)` with f = aoi_fly[j] + the flight from aoi_last[j] to s (its flight
+            # covers the AOIs, its drive is at least the shortest, with no wait; shaved by 1e-9
+            # against rounding), so a landing whose arrivals are all already at most that bound
+            # is skipped: its scan would change nothing but `reach`, which is then set here as
+            # it would have been.
             screened = False
             if detours:
                 chain = 0.0
