@@ -150,6 +150,52 @@ def test_heuristic_pricing_is_never_called_exhaustive():
     assert not exhaustive
 
 
+def _priced(lab, prize, const, threshold, **kw):
+    found, exhaustive = lab.price(prize, const, threshold, cap=10**6, **kw)
+    return exhaustive, sorted(zip(found.start.tolist(), found.end.tolist(), found.flight, found.walk,
+                                  np.round(found.reduced_cost, 9).tolist(), strict=True))
+
+
+@pytest.mark.parametrize("listing", [False, True])
+def test_labelling_in_chunks_finds_what_one_call_finds(monkeypatch, listing):
+    """The compiled search hands back every POPS_PER_CHUNK labels (for the deadline) and
+    resumes where it stopped: cutting it into one-label chunks changes nothing."""
+    from coroute_solvers.exact import labelling
+
+    inst = paper("U15G5", 2)
+    lab = FlightLabelling(inst)
+    prize = np.full((lab.g, lab.g, lab.n_bits), 300.0)
+    const = np.zeros((lab.g, lab.g))
+    whole = _priced(lab, prize, const, 0.0, listing=listing)
+    monkeypatch.setattr(labelling, "POPS_PER_CHUNK", 1)
+    assert _priced(lab, prize, const, 0.0, listing=listing) == whole
+    assert whole[0] and len(whole[1]) > 0
+
+
+def test_a_deadline_stops_the_labelling_inside_a_pair(monkeypatch):
+    """One pair can label for minutes on U75G25: the deadline is read between chunks, and a
+    pair cut short keeps its columns (real ones) but makes the call not exhaustive."""
+    from types import SimpleNamespace
+
+    from coroute_solvers.exact import labelling
+
+    inst = paper("U15G5", 2)
+    lab = FlightLabelling(inst)
+    prize = np.full((lab.g, lab.g, lab.n_bits), 300.0)
+    const = np.zeros((lab.g, lab.g))
+    full = labelling.PricingStats()
+    every, _ = lab.price(prize, const, 0.0, stats=full)
+    clock = iter([0.0])  # the first reading (the first pair's start) is before the deadline, every later one after
+    monkeypatch.setattr(labelling, "time", SimpleNamespace(perf_counter=lambda: next(clock, 10.0)))
+    monkeypatch.setattr(labelling, "POPS_PER_CHUNK", 5)
+    cut = labelling.PricingStats()
+    found, exhaustive = lab.price(prize, const, 0.0, deadline=1.0, stats=cut)
+    assert not exhaustive and not cut.complete
+    assert cut.pairs == 1 and 0 < cut.labels < full.labels
+    columns = set(zip(every.start.tolist(), every.end.tolist(), every.flight, every.walk, strict=True))
+    assert set(zip(found.start.tolist(), found.end.tolist(), found.flight, found.walk, strict=True)) <= columns
+
+
 # ---------------------------------------------------------------- cuts
 def _lhs_of(sp, ep, cover, x):
     """The exact left-hand side ``lhs(bit, set_mask)`` of a cut at ``x`` (cover masks ``cover``)."""

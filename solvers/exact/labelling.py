@@ -64,6 +64,9 @@ MAX_GRID_STEPS = 20_000
 GRID_S = 4.0
 #: Slack on comparisons of flight times and prizes (seconds).
 EPS = 1e-9
+#: Labels one compiled call takes from the heap before :meth:`FlightLabelling.price`
+#: checks its deadline (well under a second of labelling; one pair can take minutes).
+POPS_PER_CHUNK = 20_000
 
 
 @njit
@@ -178,7 +181,7 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
                 walk_drive, walk_cover, walk_prize, env_pref, env_suf,
                 rule, k1, c2, fixed, bound, bound_wait, shift, grid, steps, threshold,
                 lab_node, lab_f, lab_mem, lab_r, lab_parent, lab_p, lab_alive, lab_next, heap,
-                out_label, out_walk, out_rc):
+                out_label, out_walk, out_rc, head, state, max_pops):
     """Label every flight of one (start, end); record each (label, walk) of reduced cost <= threshold.
 
     ``dist[j, m]`` is the flight time between targets, row ``n_t`` the start's;
@@ -188,6 +191,13 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
     past the output buffers' size when they overflow: the search stops there, the buffers
     holding the first ones) and whether the search ran to the end (not when a buffer, of
     labels or of columns, was full: then it is not exhaustive).
+
+    The search runs in chunks of at most ``max_pops`` labels taken from the heap, so that
+    the caller can check its deadline between them (a compiled loop cannot read the
+    clock): ``state`` (int64 ``[heap size, labels, found, complete, finished]``; zeros:
+    a fresh pair) and ``head`` (each target's newest label) carry the search from one call
+    to the next, and ``state[4]`` is 1 once the pair is done. The chunks change nothing
+    in what is found.
 
     ``rule`` is the instance's :class:`~coroute.tables.SortieRule`; ``k1``, ``c2`` and
     ``fixed`` its slopes (see :class:`FlightLabelling`), used only for bounds: ``bound`` and
@@ -200,20 +210,28 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
     out_cap = out_rc.shape[0]
     n_w = walk_drive.shape[0]
     budget = energy_limit_jit(rule, False)
-    head = np.full(n_t, -1, dtype=np.int64)
-    lab_node[0] = n_t  # the root: at the start, nothing flown
-    lab_f[0] = 0.0
-    lab_mem[0, :] = 0
-    lab_r[0] = 0
-    lab_parent[0] = -1
-    lab_p[0] = 0.0
-    lab_alive[0] = True
-    n_lab = 1
-    size = _heap_push(heap, 0, lab_f, 0)
-    found = 0
-    complete = True
+    if state[1] == 0:  # a fresh pair: only the root, at the start with nothing flown
+        head[:] = -1
+        lab_node[0] = n_t
+        lab_f[0] = 0.0
+        lab_mem[0, :] = 0
+        lab_r[0] = 0
+        lab_parent[0] = -1
+        lab_p[0] = 0.0
+        lab_alive[0] = True
+        n_lab = 1
+        size = _heap_push(heap, 0, lab_f, 0)
+        found = 0
+        complete = True
+    else:
+        size, n_lab, found, complete = state[0], state[1], state[2], state[3] == 1
     new_mem = np.empty(words, dtype=np.uint64)
+    pops = 0
     while size > 0:
+        if pops >= max_pops:  # back to the caller, which may go on
+            state[0], state[1], state[2], state[3], state[4] = size, n_lab, found, int(complete), 0
+            return n_lab, found, complete
+        pops += 1
         i, size = _heap_pop(heap, size, lab_f)
         if not lab_alive[i]:
             continue
@@ -259,8 +277,9 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
                             out_walk[found] = w
                             out_rc[found] = rc
                         found += 1
-                        if found > out_cap:
-                            return n_lab, found, False  # the buffer is full: the caller cannot be exhaustive
+                        if found > out_cap:  # the buffer is full: the caller cannot be exhaustive
+                            state[0], state[1], state[2], state[3], state[4] = size, n_lab, found, 0, 1
+                            return n_lab, found, False
         # ---- extend by one target
         for jj in range(succ.shape[1]):
             j = succ[node, jj]
@@ -355,6 +374,7 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
             head[j] = n_lab
             size = _heap_push(heap, size, lab_f, n_lab)
             n_lab += 1
+    state[0], state[1], state[2], state[3], state[4] = size, n_lab, found, int(complete), 1
     return n_lab, found, complete
 
 
@@ -576,7 +596,8 @@ class FlightLabelling:
             Stop after the pair that brings the columns found to this many (the call is
             then not exhaustive unless it had labelled every pair).
         deadline
-            A ``time.perf_counter()`` value: no pair is started after it (not exhaustive).
+            A ``time.perf_counter()`` value: the labelling stops soon after it, within a
+            pair if need be, keeping what it found (not exhaustive).
         stats
             Filled with what the call did.
 
@@ -606,9 +627,12 @@ class FlightLabelling:
                 bounds[b] = tuple(_completion_bound(self._tt, to_end, pmax, remembers, slope, self.grid, self.steps)
                                   for slope in (self.k1, self.k1 - self.c2))
         no_bound = np.zeros((max(1, self.n_bits), 1))
-        parts, total = [], 0
+        head = np.empty(max(1, self.n_bits), dtype=np.int64)
+        state = np.zeros(5, dtype=np.int64)
+        parts, total, out_of_time = [], 0, False
         for done, (a, b) in enumerate(pairs):
-            if (deadline is not None and time.perf_counter() > deadline) or (enough is not None and total >= enough):
+            if (out_of_time or (deadline is not None and time.perf_counter() > deadline)
+                    or (enough is not None and total >= enough)):
                 exhaustive = exhaustive and done == len(pairs)
                 break
             pr = np.ascontiguousarray(prize[a, b])
@@ -621,12 +645,19 @@ class FlightLabelling:
             base = ends + float(const[a, b])
             shift = float((self.fixed + self.c2 * np.maximum(0.0, drive - self.fmax) - walk_prize).min()) - base
             ec = int(self.end_compact[b])
-            n_lab, found, complete = _label_pair(
-                self._dist[a], succ, self._to_end[b][a], self.fmax, pr, base, sb, a == b, ec,
-                float(pr[eb]) if eb >= 0 else 0.0, self.rnp_compact, self.compact_bit, neighbours, self.memorable,
-                bool(listing), drive, cover, walk_prize, env_pref, env_suf,
-                self.rule, self.k1, self.c2, self.fixed, *bounds.get(b, (no_bound, no_bound)), shift, self.grid,
-                self.steps if b in bounds else -1, float(threshold), *bufs)
+            state[:] = 0
+            while True:
+                n_lab, found, complete = _label_pair(
+                    self._dist[a], succ, self._to_end[b][a], self.fmax, pr, base, sb, a == b, ec,
+                    float(pr[eb]) if eb >= 0 else 0.0, self.rnp_compact, self.compact_bit, neighbours, self.memorable,
+                    bool(listing), drive, cover, walk_prize, env_pref, env_suf,
+                    self.rule, self.k1, self.c2, self.fixed, *bounds.get(b, (no_bound, no_bound)), shift, self.grid,
+                    self.steps if b in bounds else -1, float(threshold), *bufs, head, state, POPS_PER_CHUNK)
+                if state[4]:
+                    break
+                if deadline is not None and time.perf_counter() > deadline:
+                    complete, out_of_time = False, True  # cut short: what the pair found so far is kept
+                    break
             stats.labels += int(n_lab)
             stats.found += int(found)
             stats.pairs += 1
