@@ -137,6 +137,88 @@ def test_pricing_and_listing_match_the_full_enumeration(k):
         assert min(ng.reduced_cost, default=math.inf) <= least + 1e-6
 
 
+@pytest.mark.parametrize("k", range(len(INSTANCES)))
+def test_pricing_and_listing_with_subset_row_penalties_match_every_sortie(k):
+    """A column pays ``penalty[c]`` per pair of visits to cut c's AOIs: elementary pricing with
+    those penalties finds the least reduced cost over every sortie of the brute force (not
+    only the non-dominated covers: with penalties, covering less can price better) and
+    reports each column's reduced cost with them; listing matches every sortie below the
+    threshold with a listed column that covers as much for no more time."""
+    from exact_bruteforce import _sorties_from
+
+    inst = INSTANCES[k]
+    rng = np.random.default_rng(100 + k)
+    lab = FlightLabelling(inst, ng_size=None)
+    g, nb = lab.g, lab.n_bits
+    aois = [b for b in range(nb) if lab.rnp_compact[b] < 0]
+    if len(aois) < 3:
+        pytest.skip("fewer than three AOIs")
+    cuts_ = np.array([rng.choice(aois, 3, replace=False) for _ in range(4)])
+    sorties = [(s, *rest) for s in lab.rnps for rest in _sorties_from(inst, s, inst.uav.usable_j)]
+    for _ in range(3):
+        prize = rng.uniform(0, 1, (g, g, nb)) * rng.uniform(0, 300)
+        const = rng.normal(0, 40, (g, g))
+        penalty = rng.uniform(0, 150, len(cuts_)) * (rng.uniform(size=len(cuts_)) < 0.8)
+        threshold = float(rng.uniform(-40, 80))
+
+        def paid(bits, penalty=penalty):
+            return sum(p * (len(set(cut.tolist()) & set(bits)) // 2) for cut, p in zip(cuts_, penalty, strict=True))
+
+        least, below = math.inf, []
+        for s, e, _, _, cover, cost, _ in sorties:
+            bits = sorted({lab.bits.bit_of[n] for n in cover} - {-1})
+            if s == e and set(bits) <= {lab.bits.bit_of[s]}:
+                continue  # the idle loop, which the labelling leaves out
+            a, b = lab.rnps.index(s), lab.rnps.index(e)
+            rc = cost - prize[a, b, bits].sum() - const[a, b] + paid(bits)
+            least = min(least, rc)
+            if rc <= threshold:
+                below.append((s, e, sum(1 << t for t in bits), cost))
+        found, exhaustive = lab.price(prize, const, threshold, cap=10**6, subset_rows=(cuts_, penalty))
+        assert exhaustive
+        assert min(found.reduced_cost, default=math.inf) == pytest.approx(least if least <= threshold else math.inf,
+                                                                          abs=1e-6)
+        for j in range(len(found)):
+            a, b = lab.rnps.index(int(found.start[j])), lab.rnps.index(int(found.end[j]))
+            cover = _cover_of(lab, found, j)
+            bits = [t for t in range(nb) if cover >> t & 1]
+            assert found.reduced_cost[j] == pytest.approx(
+                found.cost[j] - prize[a, b, bits].sum() - const[a, b] + paid(bits), abs=1e-6)
+        listed, exhaustive = lab.price(prize, const, threshold, listing=True, cap=10**6,
+                                       subset_rows=(cuts_, penalty))
+        assert exhaustive and (listed.reduced_cost <= threshold + 1e-9).all()
+        mine = [(int(listed.start[j]), int(listed.end[j]), _cover_of(lab, listed, j), listed.cost[j])
+                for j in range(len(listed))]
+        for s, e, c, cost in below:
+            assert any(s2 == s and e2 == e and c2 | c == c2 and cost2 <= cost * (1 + 1e-9) + 1e-9
+                       for s2, e2, c2, cost2 in mine)
+
+
+def test_listing_does_not_let_a_cover_superset_in_a_cut_dominate():
+    """AOIs on a line: R0 -> A -> C -> B flies as far as R0 -> C -> B and covers more, but
+    visits A of the cut {A, C, X} too, so back at R0 it pays the cut's penalty where the
+    other does not. With that penalty above A's prize only R0 -> C -> B -> R0 is under the
+    threshold, and the listing must keep it."""
+    from coroute import UAV, UGV, Instance, Node, Recharge, Road
+
+    nodes = (Node("R0", "rnp", 0, 0), Node("R1", "rnp", 100, -100), Node("A", "aoi", 10, 0),
+             Node("B", "aoi", 20, 0), Node("C", "aoi", 30, 0), Node("X", "aoi", 20, 50))
+    inst = Instance(nodes=nodes, roads=(Road("R0", "R1"),), depot="R0",
+                    uav=UAV(speed_mps=10, battery_j=2000, power_w=100, wait_power_w=0), ugv=UGV(speed_mps=5),
+                    recharge=Recharge(fixed_s=0, rate_w=50), rnp_targets=False)
+    lab = FlightLabelling(inst, ng_size=None)
+    bit = {inst.nodes[n].id: b for b, n in enumerate(lab.bits.node_of)}
+    prize = np.full((lab.g, lab.g, lab.n_bits), 100.0)
+    const = np.zeros((lab.g, lab.g))
+    cost = 6.0 + 100 * 6.0 / 50  # 60 m at 10 m/s, recharged at 50 W
+    cut = np.array([[bit["A"], bit["C"], bit["X"]]])
+    listed, exhaustive = lab.price(prize, const, cost - 150.0, listing=True, subset_rows=(cut, np.array([200.0])))
+    assert exhaustive
+    loops = {tuple(sorted(inst.nodes[lab.bits.node_of[b]].id for b in listed.flight[j]))
+             for j in range(len(listed)) if listed.start[j] == listed.end[j] == inst.index["R0"]}
+    assert ("B", "C") in loops
+
+
 def test_heuristic_pricing_is_never_called_exhaustive():
     inst = paper("U15G5", 1)
     lab = FlightLabelling(inst)
@@ -223,14 +305,15 @@ def test_flow_separation_finds_the_most_violated_cut_of_each_target(seed):
 
 
 # ---------------------------------------------------------------- column generation and price and enumerate
+@pytest.mark.parametrize("subset_rows", [0, 300])
 @pytest.mark.parametrize("k", range(len(INSTANCES)))
-def test_price_and_enumerate_proves_the_brute_force_optimum(k):
+def test_price_and_enumerate_proves_the_brute_force_optimum(k, subset_rows):
     inst = INSTANCES[k]
     expected, _ = brute_force(inst)
     lab = FlightLabelling(inst)
     incumbent = greedy_plan(inst)
     history = []
-    generated = column_generation(inst, lab, incumbent, deadline=None,
+    generated = column_generation(inst, lab, incumbent, deadline=None, subset_rows=subset_rows,
                                   on_bound=lambda t, bound, lp: history.append(bound))
     assert generated.converged
     assert all(b <= expected * (1 + 1e-9) for b in history) and history == sorted(history)
@@ -273,6 +356,59 @@ def test_column_generation_reaches_the_lp_over_every_column(seed):
     assert generated.converged
     assert generated.bound == pytest.approx(value, rel=1e-6)
     assert generated.bound == pytest.approx(generated.lp, rel=1e-6)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3, 4, 5])
+def test_subset_row_cuts_raise_the_bound_and_keep_it_below_the_optimum(seed):
+    """U15G5's proven optima (instances/best_known): the bound with subset-row cuts is at
+    least the one without, never above the optimum, and higher exactly when cuts were added."""
+    from coroute.bench.best_known import read_best_known
+
+    inst = paper("U15G5", seed)
+    optimum = read_best_known(Path(__file__).resolve().parent.parent / "instances" / "best_known"
+                              / "paper-U15G5.yaml")[inst.name]["mission_time_s"]
+    incumbent = greedy_plan(inst)
+    plain = column_generation(inst, FlightLabelling(inst), incumbent, deadline=None)
+    cut = column_generation(inst, FlightLabelling(inst), incumbent, deadline=None, subset_rows=300)
+    assert cut.converged and plain.converged
+    assert plain.bound * (1 - 1e-9) <= cut.bound <= optimum * (1 + 1e-9)
+    assert (len(cut.master.subset_rows) > 0) == (cut.bound > plain.bound * (1 + 1e-6))
+
+
+def test_subset_rows_close_the_lp_gap_of_u15g5_2():
+    """Measured: U15G5-2's LP bound is 3.45 % under its optimum, and one subset-row cut closes it."""
+    from coroute.bench.best_known import read_best_known
+
+    inst = paper("U15G5", 2)
+    optimum = read_best_known(Path(__file__).resolve().parent.parent / "instances" / "best_known"
+                              / "paper-U15G5.yaml")[inst.name]["mission_time_s"]
+    incumbent = greedy_plan(inst)
+    plain = column_generation(inst, FlightLabelling(inst), incumbent, deadline=None).bound
+    cut = column_generation(inst, FlightLabelling(inst), incumbent, deadline=None, subset_rows=300).bound
+    assert plain < 0.97 * optimum
+    assert cut == pytest.approx(optimum, rel=1e-6)
+
+
+def test_subset_row_duals_price_as_the_lp_reduced_costs():
+    """With subset-row cuts, the prices and penalties of the duals are HiGHS's reduced costs."""
+    inst = paper("U15G5", 3)  # its LP violates subset-row cuts (5 are added)
+    lab = FlightLabelling(inst)
+    rmp = LabelMaster(inst, lab.rnps, lab.n_bits, inst.start_index)
+    rmp.add_columns(plan_found(inst, greedy_plan(inst)))
+    for _ in range(400):
+        _, x, duals = rmp.solve()
+        prize, const = rmp.prices(duals)
+        found, _ = lab.price(prize, const, -1e-6, per_pair=3,
+                             subset_rows=rmp.subset_row_prices(duals) if rmp.subset_rows else None)
+        if len(found):
+            rmp.add_columns(found)
+        elif not rmp.add_cuts(rmp.separate(x)) and not rmp.add_subset_rows(rmp.separate_subset_rows(x, lab.aoi_bits)):
+            break
+    assert rmp.subset_rows
+    _, _, duals = rmp.solve()
+    assert (duals[rmp.sr_rows] <= 0).all() and (duals[rmp.sr_rows] < 0).any()
+    highs = np.asarray(rmp.h.getSolution().col_dual)[rmp.first_col:]
+    np.testing.assert_allclose(rmp.reduced_costs(duals), highs, atol=1e-6 * float(rmp.cols.cost.max()))
 
 
 def test_pricing_rule_matches_the_lp_reduced_costs():

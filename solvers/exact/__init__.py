@@ -40,7 +40,7 @@ from .relaxation import flight_bound, subset_bound
 __all__ = ["solve", "lower_bound", "SOLVER_VERSION"]
 
 #: Version tag recorded with best-known solutions.
-SOLVER_VERSION = f"exact-3 (coroute {coroute_version})"
+SOLVER_VERSION = f"exact-4 (coroute {coroute_version})"
 #: Columns are listed outright only while a start's flight labels and a pair's (flight, walk)
 #: pairs stay within these (every paper U15G5 mission does, in about a second; U30G10 is
 #: refused within a second); beyond, the solver prices (:mod:`.pricing`).

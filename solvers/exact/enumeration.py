@@ -156,7 +156,7 @@ def price_and_enumerate(instance: Instance, labelling: FlightLabelling, generate
             if delta - solved <= 0.02 * target:
                 break  # the bisection between what fitted and what did not has converged
             listed, exhaustive = labelling.price(generated.prize, generated.const, delta, listing=True, cap=cap,
-                                                 deadline=deadline)
+                                                 deadline=deadline, subset_rows=generated.subset_rows)
             if not exhaustive:
                 too_many = delta  # (or the deadline stopped it: the loop ends)
                 continue

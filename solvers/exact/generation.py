@@ -7,8 +7,10 @@ each target's nearest targets, a label cap; the exhaustive ng-route pricing when
 finds nothing) and either adds the columns found or, when none exists, moves the in point,
 which raises the bound. When the bound is within ``cut_gap`` of the restricted LP, the
 cover-connectivity cuts violated at its optimum are separated exactly (:mod:`.cuts`)
-and added. It ends when the bound meets the LP value and no cut is violated, or at the
-deadline; the bound ``b . in`` is valid either way (:mod:`.stabilise`).
+and added. When the LP is solved and no such cut is violated, subset-row cuts on AOI
+triples (:mod:`.subset_rows`) are separated, up to a number, and the loop goes on with
+their duals priced as penalties. It ends when the bound meets the LP value and no cut is
+violated, or at the deadline; the bound ``b . in`` is valid either way (:mod:`.stabilise`).
 
 The LP solved is the master over the ng-route columns, a relaxation of the master over
 the real sortie columns (extra columns can only lower an LP's optimum), whose optimum is
@@ -40,8 +42,10 @@ class Generated:
     """What column generation reached.
 
     ``bound`` is valid for every plan; ``duals`` is the dual-feasible point that gives it
-    (with ``prize``/``const``, its prices), ``lp`` the last restricted LP value (at least
-    the LP optimum), ``master`` the restricted master with its columns and cuts.
+    (with ``prize``/``const`` and ``subset_rows``, its prices: the subset-row cuts and
+    their penalties, as :meth:`.labelling.FlightLabelling.price` takes them), ``lp`` the
+    last restricted LP value (at least the LP optimum), ``master`` the restricted master
+    with its columns and cuts.
     """
 
     bound: float
@@ -51,6 +55,7 @@ class Generated:
     lp: float
     converged: bool
     master: LabelMaster
+    subset_rows: tuple | None = None
     iterations: int = 0
     exact_pricings: int = 0
     pricing_s: float = 0.0
@@ -61,7 +66,7 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
                       deadline: float | None, started: float | None = None, cut_gap: float = 5e-3,
                       lp_tolerance: float = 1e-6, per_pair: int = 3, max_new: int = 600,
                       heuristic_sparse: int = 8, heuristic_labels: int = 1_000, early_cuts: bool = True,
-                      on_bound=None) -> Generated:
+                      on_bound=None, subset_rows: int = 0, subset_rows_per_round: int = 50) -> Generated:
     """The LP bound with cover-connectivity cuts, by stabilised column generation from ``incumbent``.
 
     Parameters
@@ -85,6 +90,8 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
         The heuristic pricing's successor lists and label cap (per start).
     on_bound
         Called as ``on_bound(elapsed_s, bound_s, lp_s)`` each time the bound rises.
+    subset_rows, subset_rows_per_round
+        Subset-row cuts added at most, in all and per round (0: none).
     """
     started = time.perf_counter() if started is None else started
     scale = max(1.0, evaluate(instance, incumbent).mission_time_s)
@@ -97,6 +104,10 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
 
     def past() -> bool:
         return deadline is not None and time.perf_counter() >= deadline
+
+    def penalties(point):
+        return rmp.subset_row_prices(point) if rmp.subset_rows else None
+
 
     while not past():
         solved = rmp.solve(deadline)
@@ -112,13 +123,20 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
                 rmp.add_cuts(cuts)
                 continue
             if gap <= lp_tolerance:
+                room = subset_rows - len(rmp.subset_rows)
+                new = rmp.separate_subset_rows(x, labelling.aoi_bits, most=min(room, subset_rows_per_round)) \
+                    if room > 0 else []
+                if new:
+                    rmp.add_subset_rows(new)
+                    continue
                 out.converged = True
                 break
         point, at_out = stab.separation_point(duals, value)
         prize, const = rmp.prices(point)
         t0 = time.perf_counter()
         found, _ = labelling.price(prize, const, threshold, per_pair=per_pair, sparse=heuristic_sparse,
-                                   label_cap=heuristic_labels, enough=max_new, deadline=deadline)
+                                   label_cap=heuristic_labels, enough=max_new, deadline=deadline,
+                                   subset_rows=penalties(point))
         exhaustive = False
         if not len(found) and early_cuts:
             cuts = rmp.separate(x)
@@ -128,7 +146,7 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
                 continue
         if not len(found):
             found, exhaustive = labelling.price(prize, const, threshold, per_pair=per_pair, enough=max_new,
-                                                deadline=deadline)
+                                                deadline=deadline, subset_rows=penalties(point))
             out.exact_pricings += 1
         out.pricing_s += time.perf_counter() - t0
         if len(found):
@@ -144,4 +162,5 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
     out.bound, out.duals = stab.value, stab.inner.copy()
     if stab.moves:
         out.prize, out.const = rmp.prices(stab.inner)
+        out.subset_rows = penalties(stab.inner)
     return out

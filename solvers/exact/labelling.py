@@ -25,6 +25,16 @@ The memory decides which columns are priced:
   prize once per visit: a column with a coefficient 2 in a cover row. These are extra
   columns of a relaxed master, whose LP optimum is therefore no larger: a valid bound.
 
+*Subset-row cuts* (:mod:`.subset_rows`) price as penalties: a column pays ``penalty[c]``
+per two visits to cut ``c``'s AOIs. A label keeps one parity bit per cut and pays when a
+visit makes it even; ``p`` is net of what it paid. On a common completion that visits
+cut ``c`` ``k`` more times, ``a`` pays ``floor((par_a + k) / 2)`` and ``b``
+``floor((par_b + k) / 2)``: at most one penalty more, and only where ``a`` is odd and
+``b`` even. So in pricing ``a`` dominates ``b`` when ``p_a``, less those penalties, still
+beats ``p_b`` (Jepsen et al. 2008). In listing, ``a`` may dominate ``b`` by cover only
+where the targets it visited and ``b`` did not are in no cut: both then visited each
+cut alike and pay alike on every completion.
+
 Labels are pruned by a completion bound: every completion from target ``j`` with ``r``
 seconds of flight left earns at most what a relaxed program over (target, flight time on a
 grid) gives (:func:`_completion_bound`), so a label whose bound exceeds the threshold has no
@@ -176,12 +186,36 @@ def _subset(a, b):
 
 
 @njit
+def _extra_outside(a, b, mask):
+    """Whether the bits of ``a`` that ``b`` lacks all lie outside ``mask`` (multi-word masks)."""
+    for w in range(a.shape[0]):
+        if a[w] & ~b[w] & mask[w]:
+            return False
+    return True
+
+
+@njit
+def _sr_loss(a, b, penalty):
+    """What label ``a`` may still pay that ``b`` will not: the penalties of the cuts odd in ``a`` and even in ``b``."""
+    total = 0.0
+    for w in range(a.shape[0]):
+        odd = a[w] & ~b[w]
+        k = 0
+        while odd:
+            if odd & np.uint64(1):
+                total += penalty[64 * w + k]
+            odd >>= np.uint64(1)
+            k += 1
+    return total
+
+
+@njit
 def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_compact, end_prize,
                 rnp_compact, compact_bit, neighbours, memorable, enumerate_mode,
                 walk_drive, walk_cover, walk_prize, env_pref, env_suf,
-                rule, k1, c2, fixed, bound, bound_wait, shift, grid, steps, threshold,
+                rule, k1, c2, fixed, bound, bound_wait, shift, grid, steps, threshold, sr_of, sr_penalty, sr_mask,
                 lab_node, lab_f, lab_mem, lab_r, lab_parent, lab_p, lab_alive, lab_next, heap,
-                out_label, out_walk, out_rc, head, state, max_pops):
+                out_label, out_walk, out_rc, lab_sr, head, state, max_pops):
     """Label every flight of one (start, end); record each (label, walk) of reduced cost <= threshold.
 
     ``dist[j, m]`` is the flight time between targets, row ``n_t`` the start's;
@@ -199,6 +233,11 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
     to the next, and ``state[4]`` is 1 once the pair is done. The chunks change nothing
     in what is found.
 
+    ``sr_of[j]`` lists the subset-row cuts that hold target ``j`` (-1 pads) and
+    ``sr_penalty[c]`` (``>= 0``) what a flight pays for each second visit to cut ``c``'s
+    targets; a label keeps each cut's parity in ``lab_sr``; ``sr_mask`` holds the targets
+    of those cuts.
+
     ``rule`` is the instance's :class:`~coroute.tables.SortieRule`; ``k1``, ``c2`` and
     ``fixed`` its slopes (see :class:`FlightLabelling`), used only for bounds: ``bound`` and
     ``bound_wait`` are :func:`_completion_bound` with slopes ``k1`` and ``k1 - c2``, ``shift``
@@ -215,6 +254,7 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
         lab_node[0] = n_t
         lab_f[0] = 0.0
         lab_mem[0, :] = 0
+        lab_sr[0, :] = 0
         lab_r[0] = 0
         lab_parent[0] = -1
         lab_p[0] = 0.0
@@ -226,6 +266,8 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
     else:
         size, n_lab, found, complete = state[0], state[1], state[2], state[3] == 1
     new_mem = np.empty(words, dtype=np.uint64)
+    has_sr = sr_of.shape[1] > 0 and sr_of[:, 0].max() >= 0
+    new_sr = np.zeros(lab_sr.shape[1], dtype=np.uint64)
     pops = 0
     while size > 0:
         if pops >= max_pops:  # back to the caller, which may go on
@@ -292,6 +334,18 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
             if fj + to_end[j] > fmax:
                 continue
             pj = p + prize[j]
+            if has_sr:  # each second visit to a cut's targets pays its penalty
+                new_sr[:] = lab_sr[i]
+                for cc in range(sr_of.shape[1]):
+                    c = sr_of[j, cc]
+                    if c < 0:
+                        break
+                    sw, sb = c >> 6, np.uint64(1) << np.uint64(c & 63)
+                    if new_sr[sw] & sb:
+                        pj -= sr_penalty[c]
+                        new_sr[sw] &= ~sb
+                    else:
+                        new_sr[sw] |= sb
             if steps >= 0:
                 k = int((fmax - fj) / grid)
                 if k > steps:
@@ -337,11 +391,15 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
                     if fq <= fj + EPS:  # does q dominate the new label?
                         if enumerate_mode:
                             ok = _subset(new_mem, lab_mem[q])
+                            if ok and has_sr:
+                                ok = _extra_outside(lab_mem[q], new_mem, sr_mask)
                         else:
                             ok = _subset(lab_mem[q], new_mem)
                             if ok:
                                 only_q = lab_r[q] & ~new_r
                                 loss = _prize_of_compact(only_q, prize, compact_bit) if only_q else 0.0
+                                if has_sr:
+                                    loss += _sr_loss(lab_sr[q], new_sr, sr_penalty)
                                 ok = lab_p[q] - loss >= pj - EPS
                         if ok:
                             dominated = True
@@ -349,11 +407,15 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
                     if fj <= fq + EPS:  # does the new label dominate q?
                         if enumerate_mode:
                             ok = _subset(lab_mem[q], new_mem)
+                            if ok and has_sr:
+                                ok = _extra_outside(new_mem, lab_mem[q], sr_mask)
                         else:
                             ok = _subset(new_mem, lab_mem[q])
                             if ok:
                                 only_new = new_r & ~lab_r[q]
                                 loss = _prize_of_compact(only_new, prize, compact_bit) if only_new else 0.0
+                                if has_sr:
+                                    loss += _sr_loss(new_sr, lab_sr[q], sr_penalty)
                                 ok = pj - loss >= lab_p[q] - EPS
                         if ok:
                             lab_alive[q] = False
@@ -366,6 +428,8 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
             lab_node[n_lab] = j
             lab_f[n_lab] = fj
             lab_mem[n_lab, :] = new_mem
+            if has_sr:
+                lab_sr[n_lab, :] = new_sr
             lab_r[n_lab] = new_r
             lab_parent[n_lab] = i
             lab_p[n_lab] = pj
@@ -489,6 +553,8 @@ class FlightLabelling:
             raise TooLarge(f"{len(walks.targets)} RNP targets, more than the 62 a walk mask holds")
         compact_of = {r: k for k, r in enumerate(walks.targets)}
         self.rnp_compact = np.array([compact_of.get(t, -1) for t in nodes], dtype=np.int64)
+        rnp_set = set(instance.rnp_indices)
+        self.aoi_bits = [b for b, t in enumerate(nodes) if t not in rnp_set]  # the targets off the road
         self.compact_bit = np.array([bits.bit_of[r] for r in walks.targets], dtype=np.int64)
         self.end_compact = np.array([compact_of.get(e, -1) for e in rnps], dtype=np.int64)
         self.start_bit = np.array([bits.bit_of[s] for s in rnps], dtype=np.int64)
@@ -507,6 +573,7 @@ class FlightLabelling:
         self.set_grid(GRID_S)
         self._succ: dict = {}
         self._buffers = None
+        self._sr = None
 
     # ------------------------------------------------------------------ settings
     def set_grid(self, grid_s: float) -> None:
@@ -566,7 +633,7 @@ class FlightLabelling:
     def price(self, prize: np.ndarray, const: np.ndarray, threshold: float, *, listing: bool = False,
               per_pair: int | None = None, cap: int = 200_000, pairs=None, sparse: int | None = None,
               label_cap: int | None = None, enough: int | None = None, deadline: float | None = None,
-              stats: PricingStats | None = None) -> tuple[Found, bool]:
+              stats: PricingStats | None = None, subset_rows=None) -> tuple[Found, bool]:
         """Every column of reduced cost ``<= threshold`` (the best ``per_pair`` per pair of ends).
 
         Parameters
@@ -600,6 +667,11 @@ class FlightLabelling:
             pair if need be, keeping what it found (not exhaustive).
         stats
             Filled with what the call did.
+        subset_rows
+            ``(cuts, penalty)``: subset-row cuts as target-bit triples (an int array of shape
+            ``(k, 3)``) and, per cut, what a column pays per second visit to its targets
+            (``>= 0``: minus the dual of its ``<= 1`` row): a column's reduced cost gains
+            ``penalty[c] * (visits to cut c's targets // 2)``.
 
         Returns
         -------
@@ -610,6 +682,12 @@ class FlightLabelling:
         if prize.min(initial=0.0) < -1e-9:
             raise ValueError("labelling needs nonnegative prizes (duals of >= rows)")
         prize = np.maximum(prize, 0.0)
+        sr_of, sr_penalty = self._subset_rows(subset_rows)
+        sr_mask = np.zeros(self.words, dtype=np.uint64)
+        for t in np.flatnonzero(sr_of[:, 0] >= 0):  # the targets of a cut of positive penalty
+            sr_mask[t >> 6] |= np.uint64(1) << np.uint64(t & 63)
+        lab_sr = self._sr_buffer(self.label_cap if label_cap is None else min(label_cap, self.label_cap),
+                                 max(1, -(-len(sr_penalty) // 64)))
         stats = stats if stats is not None else PricingStats()
         bufs = self._allocate(self.label_cap if label_cap is None else min(label_cap, self.label_cap), cap)
         succ = self.successors(sparse)
@@ -652,7 +730,8 @@ class FlightLabelling:
                     float(pr[eb]) if eb >= 0 else 0.0, self.rnp_compact, self.compact_bit, neighbours, self.memorable,
                     bool(listing), drive, cover, walk_prize, env_pref, env_suf,
                     self.rule, self.k1, self.c2, self.fixed, *bounds.get(b, (no_bound, no_bound)), shift, self.grid,
-                    self.steps if b in bounds else -1, float(threshold), *bufs, head, state, POPS_PER_CHUNK)
+                    self.steps if b in bounds else -1, float(threshold), sr_of, sr_penalty, sr_mask, *bufs, lab_sr,
+                    head, state, POPS_PER_CHUNK)
                 if state[4]:
                     break
                 if deadline is not None and time.perf_counter() > deadline:
@@ -677,6 +756,29 @@ class FlightLabelling:
                 break
         stats.complete = stats.complete and exhaustive
         return Found.concat(parts), exhaustive
+
+    def _subset_rows(self, subset_rows):
+        """``sr_of[j]``: the cuts of positive penalty that hold target ``j`` (-1 pads); their penalties."""
+        n_t = max(1, self.n_bits)
+        if subset_rows is None:
+            return np.full((n_t, 1), -1, dtype=np.int64), np.zeros(0)
+        cuts, penalty = (np.asarray(x) for x in subset_rows)
+        keep = np.flatnonzero(penalty > 0.0)
+        holding: list[list[int]] = [[] for _ in range(n_t)]
+        for c, k in enumerate(keep):
+            for t in cuts[k]:
+                holding[int(t)].append(c)
+        sr_of = np.full((n_t, max(1, max(len(h) for h in holding))), -1, dtype=np.int64)
+        for t, h in enumerate(holding):
+            sr_of[t, :len(h)] = h
+        return sr_of, np.ascontiguousarray(penalty[keep], dtype=float)
+
+    def _sr_buffer(self, cap: int, words: int) -> np.ndarray:
+        """Each label's parity per subset-row cut (kept between calls)."""
+        have = self._sr
+        if have is None or have.shape[0] < cap or have.shape[1] != words:
+            have = self._sr = np.empty((max(cap, 0 if have is None else have.shape[0]), words), dtype=np.uint64)
+        return have[:cap]
 
     def _found(self, a, b, labels, walks, rc, bufs) -> Found:
         lab_node, lab_f, _, _, lab_parent = bufs[:5]

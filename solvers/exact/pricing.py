@@ -25,9 +25,13 @@ from .generation import column_generation
 from .labelling import FlightLabelling
 from .walks import ParetoWalks
 
+#: Subset-row cuts column generation adds at most (each makes the labelling's dominance weaker).
+SUBSET_ROWS = 300
+
 
 def solve_by_pricing(instance: Instance, incumbent: Plan, *, deadline: float | None, seed: int = 0,
-                     log: bool = False, started: float | None = None, on_progress=None):
+                     log: bool = False, started: float | None = None, on_progress=None,
+                     subset_rows: int = SUBSET_ROWS):
     """Column generation, then price and enumerate: ``(plan or None, bound, proven, info)``.
 
     Parameters
@@ -45,6 +49,8 @@ def solve_by_pricing(instance: Instance, incumbent: Plan, *, deadline: float | N
     on_progress
         Called as ``on_progress(elapsed_s, bound_s, incumbent_s)`` each time the bound
         rises or a better plan is found.
+    subset_rows
+        Subset-row cuts column generation may add (:mod:`.subset_rows`; 0: none).
 
     Returns
     -------
@@ -77,10 +83,11 @@ def solve_by_pricing(instance: Instance, incumbent: Plan, *, deadline: float | N
     info["walks"] = sum(len(w) for row in walks.of for w in row)
     info["walks_s"] = time.perf_counter() - started
     generated = column_generation(instance, labelling, incumbent, deadline=deadline, started=started,
-                                  on_bound=lambda t, bound, lp: report(bound=bound))
+                                  on_bound=lambda t, bound, lp: report(bound=bound), subset_rows=subset_rows)
     info.update(lp_bound_s=generated.bound, cg_converged=generated.converged, cg_iterations=generated.iterations,
                 cg_exact_pricings=generated.exact_pricings, cg_columns=len(generated.master),
-                cg_cuts=len(generated.master.cuts), cg_pricing_s=generated.pricing_s,
+                cg_cuts=len(generated.master.cuts), cg_subset_rows=len(generated.master.subset_rows),
+                cg_pricing_s=generated.pricing_s,
                 cg_s=time.perf_counter() - started - info["walks_s"])
     plan, bound, proven, more = price_and_enumerate(
         instance, labelling, generated, incumbent, deadline=deadline, seed=seed, log=log,

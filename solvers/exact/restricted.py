@@ -1,7 +1,8 @@
 """The restricted master LP of column generation by labelling, warm-started in HiGHS.
 
 Rows: cover ``>= 1`` per target bit; flow ``out(v) - in(v) + y_v = [v = root]`` per RNP;
-``sum y = 1``; then the cover-connectivity cuts ``(t, S)`` of :mod:`.cuts`. Columns:
+``sum y = 1``; then, in the order they are added, the cover-connectivity cuts ``(t, S)``
+of :mod:`.cuts` and the subset-row cuts of :mod:`.subset_rows`. Columns:
 ``y_v`` per RNP, then the sorties, each with its coefficient per target (how often it
 covers it: 1 for a real column, possibly more for an ng-route one, :mod:`.labelling`). In
 a cut a column counts when it takes off outside ``S`` and lands in ``S`` (1) or lands
@@ -10,7 +11,8 @@ a relaxation of the master MILP of :mod:`.master`.
 
 The duals price as in :mod:`.labelling`: per (start, end) a prize on each target (its
 cover dual plus the duals of the cuts with neither end in ``S``) and a constant (the flow
-duals, plus the duals of the cuts with only the end in ``S``).
+duals, plus the duals of the cuts with only the end in ``S``); the subset-row cuts' duals
+(``<= 0``) are penalties on second visits (:meth:`subset_row_prices`).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from scipy.sparse import csc_matrix
 from coroute.model import Instance
 
 from . import cuts as cover_cuts
+from . import subset_rows as sr
 from .labelling import Found
 from .master import _stdout_silenced
 
@@ -64,7 +67,12 @@ class LabelMaster:
         idx = np.array([[nb + v, nb + g] for v in range(g)], dtype=np.int32).ravel()
         self.h.addCols(g, np.zeros(g), np.zeros(g), np.full(g, inf), 2 * g, np.arange(0, 2 * g, 2, dtype=np.int32),
                        idx, np.ones(2 * g))
+        self.first_col = g  # the sorties' columns follow the y's
         self.cuts: list[tuple[int, int]] = []
+        self.cut_rows: list[int] = []  # each cover-connectivity cut's row
+        self.subset_rows: list[tuple[int, int, int]] = []
+        self.sr_rows: list[int] = []  # each subset-row cut's row
+        self.n_rows = nb + g + 1
         self.cols = Found.concat([])
         self.sp = np.zeros(0, dtype=np.int64)
         self.ep = np.zeros(0, dtype=np.int64)
@@ -90,7 +98,7 @@ class LabelMaster:
         if not fresh:
             return 0
         new = new.take(fresh)
-        n, nb, g = len(new), self.n_bits, self.g
+        n, nb = len(new), self.n_bits
         sp = np.array([self.pos[int(s)] for s in new.start], dtype=np.int64)
         ep = np.array([self.pos[int(e)] for e in new.end], dtype=np.int64)
         cov = np.zeros((n, nb), dtype=np.int8)
@@ -113,10 +121,16 @@ class LabelMaster:
         if self.cuts:
             coef = self._cut_coefficients(sp, ep, cov, self.cuts)
             r, c = np.nonzero(coef)
-            rows.append(nb + g + 1 + r)
+            rows.append(np.asarray(self.cut_rows)[r])
             cols.append(c)
             vals.append(coef[r, c])
-        n_rows = nb + g + 1 + len(self.cuts)
+        if self.subset_rows:
+            coef = sr.coefficients(cov, self.subset_rows)
+            r, c = np.nonzero(coef)
+            rows.append(np.asarray(self.sr_rows)[r])
+            cols.append(c)
+            vals.append(coef[r, c].astype(float))
+        n_rows = self.n_rows
         a = csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_rows, n))
         a.sort_indices()
         self.h.addCols(n, new.cost, np.zeros(n), np.full(n, np.inf), a.nnz,
@@ -149,12 +163,33 @@ class LabelMaster:
         for k in range(len(new)):
             starts.append(total)
             nz = np.flatnonzero(coef[k])
-            idx.append(self.g + nz)
+            idx.append(self.first_col + nz)
             vals.append(coef[k, nz])
             total += len(nz)
         self.h.addRows(len(new), np.ones(len(new)), np.full(len(new), np.inf), total,
                        np.array(starts, dtype=np.int32), np.concatenate(idx).astype(np.int32), np.concatenate(vals))
         self.cuts.extend(new)
+        self.cut_rows.extend(range(self.n_rows, self.n_rows + len(new)))
+        self.n_rows += len(new)
+        self.rhs = np.concatenate([self.rhs, np.ones(len(new))])
+        return len(new)
+
+    def add_subset_rows(self, new) -> int:
+        """Add subset-row cuts (target-bit triples, :mod:`.subset_rows`) over every column present."""
+        present = set(self.subset_rows)
+        new = [c for c in dict.fromkeys(tuple(sorted(c)) for c in new) if c not in present]
+        if not new:
+            return 0
+        coef = sr.coefficients(self.cover, new)  # (cuts, columns)
+        r, c = np.nonzero(coef)
+        order = np.argsort(r, kind="stable")
+        r, c = r[order], c[order]
+        starts = np.searchsorted(r, np.arange(len(new))).astype(np.int32)
+        self.h.addRows(len(new), np.full(len(new), -np.inf), np.ones(len(new)), len(c), starts,
+                       (self.first_col + c).astype(np.int32), coef[r, c].astype(float))
+        self.subset_rows.extend(new)
+        self.sr_rows.extend(range(self.n_rows, self.n_rows + len(new)))
+        self.n_rows += len(new)
         self.rhs = np.concatenate([self.rhs, np.ones(len(new))])
         return len(new)
 
@@ -173,11 +208,12 @@ class LabelMaster:
             raise RuntimeError(f"exact: the restricted master LP ended {status}")
         sol = self.h.getSolution()
         duals = np.asarray(sol.row_dual).copy()
-        nb, g = self.n_bits, self.g
-        # >= rows have nonnegative duals; HiGHS may return -1e-13.
+        nb = self.n_bits
+        # >= rows have nonnegative duals, <= rows nonpositive ones; HiGHS may return -1e-13.
         duals[:nb] = np.maximum(duals[:nb], 0.0)
-        duals[nb + g + 1:] = np.maximum(duals[nb + g + 1:], 0.0)
-        return self.h.getInfo().objective_function_value, np.asarray(sol.col_value)[g:], duals
+        duals[self.cut_rows] = np.maximum(duals[self.cut_rows], 0.0)
+        duals[self.sr_rows] = np.minimum(duals[self.sr_rows], 0.0)
+        return self.h.getInfo().objective_function_value, np.asarray(sol.col_value)[self.first_col:], duals
 
     def dual_value(self, duals: np.ndarray) -> float:
         """``b . u``: the dual objective of ``duals`` (a valid bound when they are dual feasible)."""
@@ -190,7 +226,7 @@ class LabelMaster:
         prize = np.broadcast_to(pi, (g, g, nb)).copy()
         const = phi[:, None] - phi[None, :]
         positions = np.arange(g)
-        for (bit, s_mask), beta in zip(self.cuts, duals[nb + g + 1:], strict=True):
+        for (bit, s_mask), beta in zip(self.cuts, duals[self.cut_rows], strict=True):
             if beta == 0.0:
                 continue
             inside = (s_mask >> positions) & 1 == 1
@@ -198,6 +234,10 @@ class LabelMaster:
             prize[:, :, bit] += beta * (outside_start & ~inside[None, :])
             const += beta * (outside_start & inside[None, :])
         return prize, const
+
+    def subset_row_prices(self, duals: np.ndarray):
+        """The subset-row cuts and their penalties (minus their duals), as the labelling takes them."""
+        return np.array(self.subset_rows, dtype=np.int64).reshape(-1, 3), -np.minimum(duals[self.sr_rows], 0.0)
 
     def y_feasible(self, duals: np.ndarray) -> bool:
         """Whether the ``y_v`` columns price nonnegative (``-phi_v - mu >= 0``)."""
@@ -207,7 +247,10 @@ class LabelMaster:
     def reduced_costs(self, duals: np.ndarray) -> np.ndarray:
         """Each present column's reduced cost under ``duals``."""
         prize, const = self.prices(duals)
-        return self.cols.cost - (self.cover * prize[self.sp, self.ep]).sum(axis=1) - const[self.sp, self.ep]
+        rc = self.cols.cost - (self.cover * prize[self.sp, self.ep]).sum(axis=1) - const[self.sp, self.ep]
+        if self.subset_rows:
+            rc = rc + self.subset_row_prices(duals)[1] @ sr.coefficients(self.cover, self.subset_rows)
+        return rc
 
     def separate(self, x: np.ndarray, most: int = 100) -> list[tuple[int, int]]:
         """Violated cover-connectivity cuts at the LP point ``x`` (exact, by max-flow)."""
@@ -217,6 +260,10 @@ class LabelMaster:
 
         return cover_cuts.separate(self.sp, self.ep, lambda idx: self.cover[idx], x, n_rnps=self.g,
                                    root_pos=self.root, lhs=lhs, known=self.cuts, most=most)
+
+    def separate_subset_rows(self, x: np.ndarray, aois, most: int = 50) -> list[tuple[int, int, int]]:
+        """The most violated subset-row cuts over the AOI bits ``aois`` at the LP point ``x``."""
+        return sr.separate(self.cover, x, aois, known=set(self.subset_rows), most=most)
 
 
 def plan_found(instance: Instance, plan) -> Found:
