@@ -5,18 +5,18 @@ about: 'Best-known plans of coroute.generate.paper(size, seed); instance name ->
   is never replaced by a worse one.'
 instances:
   U45G15-0000:
-    mission_time_s: 14848.252136373496
-    mission_time_min: 247.47086893955827
+    mission_time_s: 14848.252136373494
+    mission_time_min: 247.47086893955824
     lower_bound_s: 14848.252136373496
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 53.507
+    runtime_s: 51.987
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T05:51:13Z'
+    date: '2026-12-25T09:11:03Z'
     plan:
     - start: R4
       visits:
@@ -29,19 +29,15 @@ instances:
       end: R6
       ugv_route:
       - R4
-      - R0
       - R5
       - R6
     - start: R6
       visits:
-      - A2
-      - A18
       - A19
+      - A18
+      - A2
       end: R6
-      ugv_route:
-      - R6
-      - R3
-      - R6
+      ugv_route: []
     - start: R6
       visits:
       - A37
@@ -96,8 +92,8 @@ instances:
       end: R9
       ugv_route:
       - R1
-      - R5
-      - R0
+      - R20
+      - R10
       - R9
     - start: R9
       visits:
@@ -116,16 +112,16 @@ instances:
   U45G15-0001:
     mission_time_s: 16320.069386911116
     mission_time_min: 272.0011564485186
-    lower_bound_s: 15741.86664327006
+    lower_bound_s: 16214.33701773281
     status: timeout
     solver: toursplit
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 550.949
+    runtime_s: 593.266
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T05:52:06Z'
+    date: '2026-12-25T09:11:55Z'
     plan:
     - start: R27
       visits:
@@ -258,12 +254,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 96.744
+    runtime_s: 104.009
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:01:17Z'
+    date: '2026-12-25T09:21:49Z'
     plan:
     - start: R17
       visits:
@@ -367,12 +363,12 @@ instances:
     status: optimal
     solver: toursplit
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 38.544
+    runtime_s: 41.15
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:02:54Z'
+    date: '2026-12-25T09:23:33Z'
     plan:
     - start: R2
       visits:
@@ -504,18 +500,18 @@ instances:
       ugv_route:
       - R27
   U45G15-0004:
-    mission_time_s: 21010.5024857226
-    mission_time_min: 350.17504142871
-    lower_bound_s: 20697.65136817165
-    status: timeout
+    mission_time_s: 20978.541815435685
+    mission_time_min: 349.64236359059475
+    lower_bound_s: 20978.541815435685
+    status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 594.012
+    runtime_s: 161.252
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:03:33Z'
+    date: '2026-12-25T09:24:14Z'
     plan:
     - start: R11
       visits:
@@ -525,7 +521,10 @@ instances:
       - A22
       - A36
       end: R17
-      ugv_route: []
+      ugv_route:
+      - R11
+      - R10
+      - R17
     - start: R17
       visits:
       - A29
@@ -565,9 +564,6 @@ instances:
       ugv_route:
       - R10
       - R9
-      - R7
-      - R18
-      - R1
       - R6
     - start: R6
       visits:
@@ -604,7 +600,6 @@ instances:
       - R20
     - start: R20
       visits:
-      - A35
       - A42
       - A30
       - A17
@@ -614,6 +609,7 @@ instances:
       end: R27
       ugv_route:
       - R20
+      - R18
       - R21
       - R27
     - start: R27
@@ -626,21 +622,21 @@ instances:
       end: R27
       ugv_route:
       - R27
-      - R26
+      - R21
       - R27
   U45G15-0005:
     mission_time_s: 20706.104093198377
     mission_time_min: 345.10173488663963
-    lower_bound_s: 20450.99634223267
+    lower_bound_s: 20486.25021549792
     status: timeout
     solver: toursplit
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 525.307
+    runtime_s: 573.538
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:13:27Z'
+    date: '2026-12-25T09:26:55Z'
     plan:
     - start: R0
       visits:
@@ -795,22 +791,25 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 93.173
+    runtime_s: 54.293
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:22:12Z'
+    date: '2026-12-25T09:36:29Z'
     plan:
     - start: R6
       visits:
-      - A21
-      - A42
-      - A4
-      - A37
       - A5
+      - A37
+      - A4
+      - A42
+      - A21
       end: R6
-      ugv_route: []
+      ugv_route:
+      - R6
+      - R4
+      - R6
     - start: R6
       visits:
       - A30
@@ -839,19 +838,22 @@ instances:
       end: R27
       ugv_route:
       - R22
+      - N23
       - R24
+      - N25
+      - R26
       - R27
     - start: R27
       visits:
-      - A35
-      - A24
-      - A10
-      - A26
       - A12
+      - A26
+      - A10
+      - A24
+      - A35
       end: R27
       ugv_route:
       - R27
-      - R26
+      - R24
       - R27
     - start: R27
       visits:
@@ -876,7 +878,11 @@ instances:
       - A11
       - A39
       end: R10
-      ugv_route: []
+      ugv_route:
+      - R7
+      - R19
+      - R8
+      - R10
     - start: R10
       visits:
       - A25
@@ -891,7 +897,10 @@ instances:
       - A7
       - A33
       end: R17
-      ugv_route: []
+      ugv_route:
+      - R17
+      - R16
+      - R17
   U45G15-0007:
     mission_time_s: 17644.022454497117
     mission_time_min: 294.06704090828526
@@ -899,12 +908,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 53.389
+    runtime_s: 48.523
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:23:45Z'
+    date: '2026-12-25T09:37:23Z'
     plan:
     - start: R4
       visits:
@@ -957,11 +966,7 @@ instances:
       - A23
       - R10
       end: R10
-      ugv_route:
-      - R6
-      - R18
-      - R7
-      - R10
+      ugv_route: []
     - start: R10
       visits:
       - A11
@@ -1000,18 +1005,18 @@ instances:
       end: R17
       ugv_route: []
   U45G15-0008:
-    mission_time_s: 19645.724178850814
-    mission_time_min: 327.42873631418024
-    lower_bound_s: 19579.706824425914
-    status: timeout
+    mission_time_s: 19632.326473287416
+    mission_time_min: 327.2054412214569
+    lower_bound_s: 19632.326473287416
+    status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 639.805
+    runtime_s: 75.57
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:24:39Z'
+    date: '2026-12-25T09:38:12Z'
     plan:
     - start: R27
       visits:
@@ -1019,7 +1024,10 @@ instances:
       - A15
       - A35
       end: R27
-      ugv_route: []
+      ugv_route:
+      - R27
+      - R24
+      - R27
     - start: R27
       visits:
       - A24
@@ -1041,9 +1049,11 @@ instances:
       - A43
       - A32
       - A30
+      - A33
       end: R4
       ugv_route:
       - R22
+      - R7
       - R1
       - R4
     - start: R4
@@ -1063,16 +1073,12 @@ instances:
       - A25
       - A13
       end: R6
-      ugv_route:
-      - R6
-      - R1
-      - R6
+      ugv_route: []
     - start: R6
       visits:
       - A14
       - A34
       - A20
-      - A33
       - A39
       end: R10
       ugv_route: []
@@ -1093,7 +1099,10 @@ instances:
       - A21
       - A44
       end: R17
-      ugv_route: []
+      ugv_route:
+      - R15
+      - R11
+      - R17
     - start: R17
       visits:
       - A0
@@ -1105,18 +1114,18 @@ instances:
       end: R17
       ugv_route: []
   U45G15-0009:
-    mission_time_s: 17320.05265759392
-    mission_time_min: 288.66754429323197
-    lower_bound_s: 17060.847821398467
-    status: timeout
+    mission_time_s: 17252.746572411168
+    mission_time_min: 287.5457762068528
+    lower_bound_s: 17252.746572411168
+    status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 584.554
+    runtime_s: 108.252
     time_limit_s: 600.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T06:35:19Z'
+    date: '2026-12-25T09:39:28Z'
     plan:
     - start: R4
       visits:
@@ -1151,16 +1160,12 @@ instances:
       - A40
       - A15
       - A18
-      end: R15
-      ugv_route:
-      - R17
-      - R14
-      - R15
-    - start: R15
-      visits:
       - A31
       end: R14
-      ugv_route: []
+      ugv_route:
+      - R17
+      - R12
+      - R14
     - start: R14
       visits:
       - A12
@@ -1171,11 +1176,7 @@ instances:
       - A41
       - A39
       end: R2
-      ugv_route:
-      - R14
-      - R15
-      - R12
-      - R2
+      ugv_route: []
     - start: R2
       visits:
       - A8
@@ -1185,8 +1186,12 @@ instances:
       - A16
       - A19
       - A35
+      - R21
       end: R21
-      ugv_route: []
+      ugv_route:
+      - R2
+      - R5
+      - R21
     - start: R21
       visits:
       - A34
@@ -1206,7 +1211,7 @@ instances:
       end: R27
       ugv_route:
       - R24
-      - R21
+      - R23
       - R27
     - start: R27
       visits:

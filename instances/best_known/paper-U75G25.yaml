@@ -5,18 +5,18 @@ about: 'Best-known plans of coroute.generate.paper(size, seed); instance name ->
   is never replaced by a worse one.'
 instances:
   U75G25-0000:
-    mission_time_s: 27151.7736375518
-    mission_time_min: 452.5295606258633
-    lower_bound_s: 25494.246846427955
+    mission_time_s: 27089.532641242895
+    mission_time_min: 451.4922106873816
+    lower_bound_s: 25709.437079561874
     status: timeout
     solver: toursplit
     bound_by: exact
     version: exact-3 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 1506.488
+    runtime_s: 1205.029
     time_limit_s: 1200.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T07:29:41Z'
+    date: '2026-12-25T08:42:45Z'
     plan:
     - start: R1
       visits:
@@ -28,7 +28,7 @@ instances:
       - A59
       - A54
       - A67
-      end: R5
+      end: R6
       ugv_route:
       - R1
       - R2
@@ -36,21 +36,19 @@ instances:
       - R4
       - R5
       - R6
-      - R5
-    - start: R5
+    - start: R6
       visits:
-      - A40
-      - A36
-      - A13
       - A64
+      - A13
+      - A36
+      - A40
       end: R6
       ugv_route:
-      - R5
       - R6
     - start: R6
       visits:
-      - A14
       - A5
+      - A14
       end: R6
       ugv_route:
       - R6
@@ -88,7 +86,7 @@ instances:
       - A9
       - A7
       - A53
-      end: R27
+      end: R26
       ugv_route:
       - R22
       - R23
@@ -96,25 +94,27 @@ instances:
       - N25
       - R26
       - R27
+      - R26
+    - start: R26
+      visits:
+      - A18
+      - A29
+      - A19
+      - A34
+      - A63
+      - A37
+      - A1
+      - A22
+      - A65
+      end: R27
+      ugv_route:
+      - R26
+      - R27
     - start: R27
       visits:
       - A41
       - A28
       - A57
-      end: R27
-      ugv_route:
-      - R27
-    - start: R27
-      visits:
-      - A65
-      - A22
-      - A1
-      - A37
-      - A63
-      - A34
-      - A19
-      - A29
-      - A18
       end: R27
       ugv_route:
       - R27
@@ -152,8 +152,8 @@ instances:
       - R14
     - start: R14
       visits:
-      - A61
       - A15
+      - A61
       end: R17
       ugv_route:
       - R14
@@ -162,9 +162,9 @@ instances:
       - R17
     - start: R17
       visits:
+      - A25
       - A30
       - A2
-      - A25
       end: R17
       ugv_route:
       - R17
@@ -194,6 +194,7 @@ instances:
       - A35
       - A38
       - A23
+      - A42
       end: R3
       ugv_route:
       - R11
@@ -208,7 +209,6 @@ instances:
     - start: R3
       visits:
       - A16
-      - A42
       - A45
       - A70
       - A72
@@ -222,3 +222,6 @@ instances:
       - R7
       - N8
       - R9
+    bound_version: exact-4 (coroute 0.1.0)
+    bound_time_limit_s: 1200.0
+    bound_date: '2026-12-25T09:08:19Z'

@@ -67,7 +67,7 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
                       lp_tolerance: float = 1e-6, per_pair: int = 3, max_new: int = 600,
                       heuristic_sparse: int = 8, heuristic_labels: int = 1_000, early_cuts: bool = True,
                       on_bound=None, subset_rows: int = 0, subset_rows_per_round: int = 50) -> Generated:
-    """The LP bound with cover-connectivity cuts, by stabilised column generation from ``incumbent``.
+    """The LP bound with its cuts, by stabilised column generation from ``incumbent``.
 
     Parameters
     ----------
@@ -107,7 +107,6 @@ def column_generation(instance: Instance, labelling: FlightLabelling, incumbent:
 
     def penalties(point):
         return rmp.subset_row_prices(point) if rmp.subset_rows else None
-
 
     while not past():
         solved = rmp.solve(deadline)
