@@ -240,8 +240,8 @@ def _priced(lab, prize, const, threshold, **kw):
 
 @pytest.mark.parametrize("listing", [False, True])
 def test_labelling_in_chunks_finds_what_one_call_finds(monkeypatch, listing):
-    """The compiled search hands back every POPS_PER_CHUNK labels (for the deadline) and
-    resumes where it stopped: cutting it into one-label chunks changes nothing."""
+    """The compiled search hands back after WORK_PER_CHUNK units of work (for the deadline)
+    and resumes where it stopped: cutting it into one-label chunks changes nothing."""
     from coroute_solvers.exact import labelling
 
     inst = paper("U15G5", 2)
@@ -249,7 +249,7 @@ def test_labelling_in_chunks_finds_what_one_call_finds(monkeypatch, listing):
     prize = np.full((lab.g, lab.g, lab.n_bits), 300.0)
     const = np.zeros((lab.g, lab.g))
     whole = _priced(lab, prize, const, 0.0, listing=listing)
-    monkeypatch.setattr(labelling, "POPS_PER_CHUNK", 1)
+    monkeypatch.setattr(labelling, "WORK_PER_CHUNK", 1)
     assert _priced(lab, prize, const, 0.0, listing=listing) == whole
     assert whole[0] and len(whole[1]) > 0
 
@@ -269,7 +269,7 @@ def test_a_deadline_stops_the_labelling_inside_a_pair(monkeypatch):
     every, _ = lab.price(prize, const, 0.0, stats=full)
     clock = iter([0.0])  # the first reading (the first pair's start) is before the deadline, every later one after
     monkeypatch.setattr(labelling, "time", SimpleNamespace(perf_counter=lambda: next(clock, 10.0)))
-    monkeypatch.setattr(labelling, "POPS_PER_CHUNK", 5)
+    monkeypatch.setattr(labelling, "WORK_PER_CHUNK", 5)
     cut = labelling.PricingStats()
     found, exhaustive = lab.price(prize, const, 0.0, deadline=1.0, stats=cut)
     assert not exhaustive and not cut.complete

@@ -74,9 +74,11 @@ MAX_GRID_STEPS = 20_000
 GRID_S = 4.0
 #: Slack on comparisons of flight times and prizes (seconds).
 EPS = 1e-9
-#: Labels one compiled call takes from the heap before :meth:`FlightLabelling.price`
-#: checks its deadline (well under a second of labelling; one pair can take minutes).
-POPS_PER_CHUNK = 20_000
+#: Work (labels taken from the heap, extensions tried, dominance comparisons) one compiled
+#: call does before :meth:`FlightLabelling.price` checks its deadline: some tens of
+#: milliseconds, where one pair can label for minutes and, with long dominance lists, a
+#: few thousand labels can take a minute.
+WORK_PER_CHUNK = 5_000_000
 
 
 @njit
@@ -215,7 +217,7 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
                 walk_drive, walk_cover, walk_prize, env_pref, env_suf,
                 rule, k1, c2, fixed, bound, bound_wait, shift, grid, steps, threshold, sr_of, sr_penalty, sr_mask,
                 lab_node, lab_f, lab_mem, lab_r, lab_parent, lab_p, lab_alive, lab_next, heap,
-                out_label, out_walk, out_rc, lab_sr, head, state, max_pops):
+                out_label, out_walk, out_rc, lab_sr, head, state, max_work):
     """Label every flight of one (start, end); record each (label, walk) of reduced cost <= threshold.
 
     ``dist[j, m]`` is the flight time between targets, row ``n_t`` the start's;
@@ -226,9 +228,10 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
     holding the first ones) and whether the search ran to the end (not when a buffer, of
     labels or of columns, was full: then it is not exhaustive).
 
-    The search runs in chunks of at most ``max_pops`` labels taken from the heap, so that
-    the caller can check its deadline between them (a compiled loop cannot read the
-    clock): ``state`` (int64 ``[heap size, labels, found, complete, finished]``; zeros:
+    The search runs in chunks of about ``max_work`` units (one per label taken from the
+    heap, per extension tried and per dominance comparison; a chunk ends between two
+    labels), so that the caller can check its deadline between them (a compiled loop
+    cannot read the clock): ``state`` (int64 ``[heap size, labels, found, complete, finished]``; zeros:
     a fresh pair) and ``head`` (each target's newest label) carry the search from one call
     to the next, and ``state[4]`` is 1 once the pair is done. The chunks change nothing
     in what is found.
@@ -268,12 +271,12 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
     new_mem = np.empty(words, dtype=np.uint64)
     has_sr = sr_of.shape[1] > 0 and sr_of[:, 0].max() >= 0
     new_sr = np.zeros(lab_sr.shape[1], dtype=np.uint64)
-    pops = 0
+    work = 0
     while size > 0:
-        if pops >= max_pops:  # back to the caller, which may go on
+        if work >= max_work:  # back to the caller, which may go on
             state[0], state[1], state[2], state[3], state[4] = size, n_lab, found, int(complete), 0
             return n_lab, found, complete
-        pops += 1
+        work += 1
         i, size = _heap_pop(heap, size, lab_f)
         if not lab_alive[i]:
             continue
@@ -327,6 +330,7 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
             j = succ[node, jj]
             if j < 0 or j == start_bit:
                 continue
+            work += 1
             word, bit = j >> 6, np.uint64(1) << np.uint64(j & 63)
             if lab_mem[i, word] & bit:
                 continue
@@ -386,6 +390,7 @@ def _label_pair(dist, succ, to_end, fmax, prize, base, start_bit, idle, end_comp
             dominated = False
             q = head[j]
             while q >= 0:
+                work += 1
                 if lab_alive[q]:
                     fq = lab_f[q]
                     if fq <= fj + EPS:  # does q dominate the new label?
@@ -731,7 +736,7 @@ class FlightLabelling:
                     bool(listing), drive, cover, walk_prize, env_pref, env_suf,
                     self.rule, self.k1, self.c2, self.fixed, *bounds.get(b, (no_bound, no_bound)), shift, self.grid,
                     self.steps if b in bounds else -1, float(threshold), sr_of, sr_penalty, sr_mask, *bufs, lab_sr,
-                    head, state, POPS_PER_CHUNK)
+                    head, state, WORK_PER_CHUNK)
                 if state[4]:
                     break
                 if deadline is not None and time.perf_counter() > deadline:
