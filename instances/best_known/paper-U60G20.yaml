@@ -5,19 +5,36 @@ about: 'Best-known plans of coroute.generate.paper(size, seed); instance name ->
   is never replaced by a worse one.'
 instances:
   U60G20-0000:
-    mission_time_s: 24951.347920747085
-    mission_time_min: 415.8557986791181
-    lower_bound_s: 24462.463596749232
-    status: timeout
-    solver: toursplit
+    mission_time_s: 24575.600139800255
+    mission_time_min: 409.5933356633376
+    lower_bound_s: 24575.600139800255
+    status: optimal
+    solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
-    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 601.174
-    time_limit_s: 600.0
+    version: exact-4 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
+    runtime_s: 360.62
+    time_limit_s: 1200.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-15T21:35:12Z'
+    date: '2026-12-25T09:41:43Z'
     plan:
+    - start: R24
+      visits:
+      - A21
+      - A47
+      - A10
+      - A55
+      - A20
+      - A43
+      end: R27
+      ugv_route: []
+    - start: R27
+      visits:
+      - A49
+      - A31
+      - A36
+      end: R24
+      ugv_route: []
     - start: R24
       visits:
       - A25
@@ -26,22 +43,13 @@ instances:
       - A44
       - A34
       - A17
-      - A3
-      end: R4
+      - A5
+      end: R5
       ugv_route:
       - R24
-      - N23
-      - N22
-      - N21
-      - R20
-      - R19
-      - N18
       - R0
-      - R1
-      - R2
-      - R3
-      - R4
-    - start: R4
+      - R5
+    - start: R5
       visits:
       - A52
       - A58
@@ -51,39 +59,37 @@ instances:
       - A38
       - A54
       end: R6
-      ugv_route:
-      - R4
-      - R5
-      - R6
+      ugv_route: []
     - start: R6
       visits:
-      - A23
-      - A27
-      - A12
       - A32
+      - A12
+      - A27
+      - A23
       end: R6
       ugv_route:
+      - R6
+      - R5
       - R6
     - start: R6
       visits:
       - A6
       - A16
       - A37
-      - A5
-      end: R4
+      - A3
+      - A19
+      end: R0
       ugv_route:
       - R6
-      - R5
-      - R4
-    - start: R4
+      - R1
+      - R19
+      - R0
+    - start: R0
       visits:
-      - A19
-      end: R2
-      ugv_route:
-      - R4
-      - R3
-      - R2
-    - start: R2
+      - A53
+      end: R7
+      ugv_route: []
+    - start: R7
       visits:
       - A28
       - A22
@@ -91,117 +97,71 @@ instances:
       - A13
       - A48
       - A15
-      - A53
-      end: R7
-      ugv_route:
-      - R2
-      - R1
-      - R0
-      - R7
-    - start: R7
-      visits:
-      - A4
-      - A24
-      - A26
-      - A14
-      - A2
-      - A46
-      - A11
-      end: R17
+      end: R11
       ugv_route:
       - R7
-      - R8
-      - N9
-      - N10
-      - R11
-      - N12
       - R13
-      - R14
-      - R15
-      - R16
-      - R17
+      - R11
+    - start: R11
+      visits:
+      - A24
+      - A4
+      - A59
+      - A51
+      - A42
+      - A1
+      end: R15
+      ugv_route: []
+    - start: R15
+      visits:
+      - A9
+      - A26
+      - A7
+      - A57
+      - A33
+      - A41
+      end: R17
+      ugv_route: []
     - start: R17
       visits:
-      - A35
-      - A8
-      - A30
       - A29
+      - A30
+      - A8
+      - A35
       end: R17
       ugv_route:
+      - R17
+      - R11
       - R17
     - start: R17
       visits:
       - A56
       end: R17
-      ugv_route:
-      - R17
+      ugv_route: []
     - start: R17
       visits:
-      - A9
-      - A41
-      - A33
-      - A57
-      - A7
-      end: R13
+      - A11
+      - A46
+      - A2
+      - A14
+      end: R17
       ugv_route:
       - R17
-      - R16
       - R15
-      - R14
-      - R13
-    - start: R13
-      visits:
-      - A1
-      - A42
-      - A51
-      - A59
-      - A31
-      - A36
-      end: R24
-      ugv_route:
-      - R13
-      - N12
-      - R11
-      - N10
-      - N9
-      - R8
-      - R7
-      - R0
-      - N18
-      - R19
-      - R20
-      - N21
-      - N22
-      - N23
-      - R24
-    - start: R24
-      visits:
-      - A21
-      - A47
-      - A10
-      - A55
-      - A20
-      - A43
-      - A49
-      end: R27
-      ugv_route:
-      - R24
-      - N25
-      - R26
-      - R27
+      - R17
   U60G20-0001:
-    mission_time_s: 22296.631976966968
-    mission_time_min: 371.61053294944946
-    lower_bound_s: 21942.03355283292
-    status: timeout
+    mission_time_s: 22161.804438262065
+    mission_time_min: 369.36340730436774
+    lower_bound_s: 22161.804438262065
+    status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
-    backends: ortools 9.15.6755 (SCIP), highspy 1.16.0
-    runtime_s: 551.989
-    time_limit_s: 600.0
+    version: exact-4 (coroute 0.1.0)
+    backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
+    runtime_s: 143.228
+    time_limit_s: 1200.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-15T21:45:13Z'
+    date: '2026-12-25T09:47:43Z'
     plan:
     - start: R13
       visits:
@@ -223,10 +183,7 @@ instances:
       - A5
       - A19
       end: R16
-      ugv_route:
-      - R17
-      - R12
-      - R16
+      ugv_route: []
     - start: R16
       visits:
       - A57
@@ -251,17 +208,17 @@ instances:
       end: R6
       ugv_route:
       - R2
-      - R18
+      - R19
       - R4
       - R6
     - start: R6
       visits:
-      - A10
-      - A0
-      - A52
-      - A40
-      - A44
       - A22
+      - A44
+      - A40
+      - A52
+      - A0
+      - A10
       end: R6
       ugv_route:
       - R6
@@ -274,10 +231,7 @@ instances:
       - A53
       - A27
       end: R6
-      ugv_route:
-      - R6
-      - R5
-      - R6
+      ugv_route: []
     - start: R6
       visits:
       - A16
@@ -289,28 +243,24 @@ instances:
       visits:
       - A43
       - A23
-      - A8
       - A28
       - A14
       - A37
       - A7
       - A47
       - A32
-      end: R23
+      end: R22
       ugv_route:
       - R5
-      - R4
-      - R23
-    - start: R23
+      - R18
+      - R22
+    - start: R22
       visits:
-      - A58
       - A42
-      end: R23
-      ugv_route:
-      - R23
-      - R24
-      - R23
-    - start: R23
+      - A58
+      end: R24
+      ugv_route: []
+    - start: R24
       visits:
       - A36
       - A20
@@ -320,8 +270,6 @@ instances:
       - A3
       end: R26
       ugv_route:
-      - R23
-      - R20
       - R24
       - R27
       - R26
@@ -347,18 +295,18 @@ instances:
       end: R10
       ugv_route: []
   U60G20-0002:
-    mission_time_s: 24027.47062526801
-    mission_time_min: 400.45784375446686
-    lower_bound_s: 22759.93105443604
+    mission_time_s: 23842.831383539957
+    mission_time_min: 397.3805230589993
+    lower_bound_s: 23573.06767349315
     status: timeout
     solver: toursplit
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 957.127
+    runtime_s: 1202.965
     time_limit_s: 1200.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T07:18:46Z'
+    date: '2026-12-25T09:50:07Z'
     plan:
     - start: R20
       visits:
@@ -367,9 +315,7 @@ instances:
       - A9
       - A12
       - A57
-      - A45
-      - A54
-      end: R27
+      end: R25
       ugv_route:
       - R20
       - N21
@@ -377,16 +323,19 @@ instances:
       - N23
       - R24
       - R25
-      - N26
-      - R27
-    - start: R27
+    - start: R25
       visits:
-      - A38
-      - A15
+      - A45
+      - A54
       - A18
       - A7
+      - A15
+      - A38
       end: R27
-      ugv_route: []
+      ugv_route:
+      - R25
+      - N26
+      - R27
     - start: R27
       visits:
       - A43
@@ -421,7 +370,7 @@ instances:
       - A4
       - A37
       - A59
-      end: R17
+      end: R15
       ugv_route:
       - R2
       - R1
@@ -435,15 +384,22 @@ instances:
       - N13
       - R14
       - R15
+    - start: R15
+      visits:
+      - A35
+      end: R17
+      ugv_route:
+      - R15
       - R16
       - R17
     - start: R17
       visits:
-      - A10
-      - A27
       - A56
+      - A27
+      - A10
       end: R17
-      ugv_route: []
+      ugv_route:
+      - R17
     - start: R17
       visits:
       - A52
@@ -462,12 +418,7 @@ instances:
       - R14
     - start: R14
       visits:
-      - A35
       - A55
-      end: R14
-      ugv_route: []
-    - start: R14
-      visits:
       - A30
       - A1
       - A29
@@ -477,7 +428,7 @@ instances:
       - A21
       - A13
       - A22
-      end: R4
+      end: R5
       ugv_route:
       - R14
       - N13
@@ -492,27 +443,29 @@ instances:
       - R2
       - R3
       - R4
-    - start: R4
+      - R5
+    - start: R5
       visits:
       - A47
       - A17
       - A31
       end: R6
       ugv_route:
-      - R4
       - R5
       - R6
     - start: R6
       visits:
-      - A11
-      - A28
-      end: R6
-      ugv_route: []
-    - start: R6
-      visits:
       - A46
       end: R6
-      ugv_route: []
+      ugv_route:
+      - R6
+    - start: R6
+      visits:
+      - A28
+      - A11
+      end: R6
+      ugv_route:
+      - R6
     - start: R6
       visits:
       - A3
@@ -534,18 +487,18 @@ instances:
       - N19
       - R20
   U60G20-0003:
-    mission_time_s: 20231.351392548808
-    mission_time_min: 337.18918987581344
-    lower_bound_s: 20116.866224667672
-    status: timeout
+    mission_time_s: 20225.63829789489
+    mission_time_min: 337.0939716315815
+    lower_bound_s: 20225.63829789489
+    status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 1204.903
+    runtime_s: 407.488
     time_limit_s: 1200.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T07:34:43Z'
+    date: '2026-12-25T10:10:29Z'
     plan:
     - start: R10
       visits:
@@ -586,14 +539,16 @@ instances:
       - A54
       - A33
       end: R19
-      ugv_route: []
+      ugv_route:
+      - R22
+      - R27
+      - R19
     - start: R19
       visits:
       - A41
       - A40
       - A3
       - A34
-      - A43
       - A55
       end: R3
       ugv_route: []
@@ -608,7 +563,11 @@ instances:
       - A25
       - A13
       end: R6
-      ugv_route: []
+      ugv_route:
+      - R3
+      - N4
+      - N5
+      - R6
     - start: R6
       visits:
       - A59
@@ -642,7 +601,16 @@ instances:
       end: R17
       ugv_route:
       - R9
-      - R8
+      - R7
+      - R11
+      - R17
+    - start: R17
+      visits:
+      - A1
+      end: R17
+      ugv_route:
+      - R17
+      - R11
       - R17
     - start: R17
       visits:
@@ -652,14 +620,9 @@ instances:
       - A22
       - A30
       end: R17
-      ugv_route: []
-    - start: R17
-      visits:
-      - A1
-      end: R17
       ugv_route:
       - R17
-      - R11
+      - R14
       - R17
   U60G20-0004:
     mission_time_s: 21783.750059975
@@ -668,12 +631,12 @@ instances:
     status: optimal
     solver: exact
     bound_by: exact
-    version: exact-3 (coroute 0.1.0)
+    version: exact-4 (coroute 0.1.0)
     backends: ortools 9.15.6755 (SCIP), highspy 1.16.1
-    runtime_s: 612.962
+    runtime_s: 451.245
     time_limit_s: 1200.0
     machine: vm (x86_64, CPython 3.11.7)
-    date: '2026-12-25T07:54:52Z'
+    date: '2026-12-25T10:17:17Z'
     plan:
     - start: R1
       visits:
@@ -714,8 +677,7 @@ instances:
       end: R23
       ugv_route:
       - R27
-      - R23
-      - R22
+      - R24
       - R23
     - start: R23
       visits:
@@ -740,7 +702,10 @@ instances:
       - A27
       - A38
       end: R6
-      ugv_route: []
+      ugv_route:
+      - R6
+      - R4
+      - R6
     - start: R6
       visits:
       - A46
@@ -777,18 +742,12 @@ instances:
       - A28
       - A30
       end: R17
-      ugv_route:
-      - R17
-      - R14
-      - R17
+      ugv_route: []
     - start: R17
       visits:
       - A22
       end: R17
-      ugv_route:
-      - R17
-      - R14
-      - R17
+      ugv_route: []
     - start: R17
       visits:
       - A48
