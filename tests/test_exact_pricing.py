@@ -137,7 +137,7 @@ def test_pricing_and_listing_match_the_full_enumeration(k):
         assert min(ng.reduced_cost, default=math.inf) <= least + 1e-6
 
 
-@pytest.mark.parametrize("k", range(len(INSTANCES)))
+@pytest.mark.parametrize("k", [k for k, inst in enumerate(INSTANCES) if len(inst.aoi_indices) >= 3])
 def test_pricing_and_listing_with_subset_row_penalties_match_every_sortie(k):
     """A column pays ``penalty[c]`` per pair of visits to cut c's AOIs: elementary pricing with
     those penalties finds the least reduced cost over every sortie of the brute force (not
@@ -150,9 +150,7 @@ def test_pricing_and_listing_with_subset_row_penalties_match_every_sortie(k):
     rng = np.random.default_rng(100 + k)
     lab = FlightLabelling(inst, ng_size=None)
     g, nb = lab.g, lab.n_bits
-    aois = [b for b in range(nb) if lab.rnp_compact[b] < 0]
-    if len(aois) < 3:
-        pytest.skip("fewer than three AOIs")
+    aois = lab.aoi_bits  # (three at least: a cut needs them)
     cuts_ = np.array([rng.choice(aois, 3, replace=False) for _ in range(4)])
     sorties = [(s, *rest) for s in lab.rnps for rest in _sorties_from(inst, s, inst.uav.usable_j)]
     for _ in range(3):
