@@ -387,9 +387,11 @@ def test_subset_rows_close_the_lp_gap_of_u15g5_2():
     assert cut == pytest.approx(optimum, rel=1e-6)
 
 
-def test_subset_row_duals_price_as_the_lp_reduced_costs():
-    """With subset-row cuts, the prices and penalties of the duals are HiGHS's reduced costs."""
-    inst = paper("U15G5", 3)  # its LP violates subset-row cuts (5 are added)
+@pytest.mark.parametrize("seed, subset_rows", [(11, False), (3, True)])
+def test_pricing_rule_matches_the_lp_reduced_costs(seed, subset_rows):
+    """The prize/constant decomposition of the duals, cuts included, is HiGHS's reduced cost;
+    with subset-row cuts (U15G5-3's LP violates some), their penalties too."""
+    inst = paper("U15G5", seed)
     lab = FlightLabelling(inst)
     rmp = LabelMaster(inst, lab.rnps, lab.n_bits, inst.start_index)
     rmp.add_columns(plan_found(inst, greedy_plan(inst)))
@@ -400,32 +402,14 @@ def test_subset_row_duals_price_as_the_lp_reduced_costs():
                              subset_rows=rmp.subset_row_prices(duals) if rmp.subset_rows else None)
         if len(found):
             rmp.add_columns(found)
-        elif not rmp.add_cuts(rmp.separate(x)) and not rmp.add_subset_rows(rmp.separate_subset_rows(x, lab.aoi_bits)):
+        elif not rmp.add_cuts(rmp.separate(x)) and not (
+                subset_rows and rmp.add_subset_rows(rmp.separate_subset_rows(x, lab.aoi_bits))):
             break
-    assert rmp.subset_rows
+    assert rmp.cuts and bool(rmp.subset_rows) == subset_rows
     _, _, duals = rmp.solve()
-    assert (duals[rmp.sr_rows] <= 0).all() and (duals[rmp.sr_rows] < 0).any()
+    if subset_rows:
+        assert (duals[rmp.sr_rows] <= 0).all() and (duals[rmp.sr_rows] < 0).any()
     highs = np.asarray(rmp.h.getSolution().col_dual)[rmp.first_col:]
-    np.testing.assert_allclose(rmp.reduced_costs(duals), highs, atol=1e-6 * float(rmp.cols.cost.max()))
-
-
-def test_pricing_rule_matches_the_lp_reduced_costs():
-    """The prize/constant decomposition of the duals, cuts included, is HiGHS's reduced cost."""
-    inst = paper("U15G5", 11)
-    lab = FlightLabelling(inst)
-    rmp = LabelMaster(inst, lab.rnps, lab.n_bits, inst.start_index)
-    rmp.add_columns(plan_found(inst, greedy_plan(inst)))
-    for _ in range(30):
-        _, x, duals = rmp.solve()
-        prize, const = rmp.prices(duals)
-        found, _ = lab.price(prize, const, -1e-6, per_pair=3)
-        if len(found):
-            rmp.add_columns(found)
-        else:
-            rmp.add_cuts(rmp.separate(x))
-    assert rmp.cuts
-    _, _, duals = rmp.solve()
-    highs = np.asarray(rmp.h.getSolution().col_dual)[rmp.g:]
     np.testing.assert_allclose(rmp.reduced_costs(duals), highs, atol=1e-6 * float(rmp.cols.cost.max()))
 
 
