@@ -691,10 +691,10 @@ class FlightLabelling:
         sr_mask = np.zeros(self.words, dtype=np.uint64)
         for t in np.flatnonzero(sr_of[:, 0] >= 0):  # the targets of a cut of positive penalty
             sr_mask[t >> 6] |= np.uint64(1) << np.uint64(t & 63)
-        lab_sr = self._sr_buffer(self.label_cap if label_cap is None else min(label_cap, self.label_cap),
-                                 max(1, -(-len(sr_penalty) // 64)))
+        labels = self.label_cap if label_cap is None else min(label_cap, self.label_cap)
+        lab_sr = self._sr_buffer(labels, max(1, -(-len(sr_penalty) // 64)))
         stats = stats if stats is not None else PricingStats()
-        bufs = self._allocate(self.label_cap if label_cap is None else min(label_cap, self.label_cap), cap)
+        bufs = self._allocate(labels, cap)
         succ = self.successors(sparse)
         neighbours = self.neighbours if not listing else np.full_like(self.neighbours, 0xFFFFFFFFFFFFFFFF)
         # remembers[m, j]: a label at m still holds j in its memory when it came from j.

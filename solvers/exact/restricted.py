@@ -130,8 +130,7 @@ class LabelMaster:
             rows.append(np.asarray(self.sr_rows)[r])
             cols.append(c)
             vals.append(coef[r, c].astype(float))
-        n_rows = self.n_rows
-        a = csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n_rows, n))
+        a = csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(self.n_rows, n))
         a.sort_indices()
         self.h.addCols(n, new.cost, np.zeros(n), np.full(n, np.inf), a.nnz,
                        a.indptr[:-1].astype(np.int32), a.indices.astype(np.int32), a.data)
@@ -169,9 +168,7 @@ class LabelMaster:
         self.h.addRows(len(new), np.ones(len(new)), np.full(len(new), np.inf), total,
                        np.array(starts, dtype=np.int32), np.concatenate(idx).astype(np.int32), np.concatenate(vals))
         self.cuts.extend(new)
-        self.cut_rows.extend(range(self.n_rows, self.n_rows + len(new)))
-        self.n_rows += len(new)
-        self.rhs = np.concatenate([self.rhs, np.ones(len(new))])
+        self.cut_rows.extend(self._appended(len(new)))
         return len(new)
 
     def add_subset_rows(self, new) -> int:
@@ -181,17 +178,20 @@ class LabelMaster:
         if not new:
             return 0
         coef = sr.coefficients(self.cover, new)  # (cuts, columns)
-        r, c = np.nonzero(coef)
-        order = np.argsort(r, kind="stable")
-        r, c = r[order], c[order]
+        r, c = np.nonzero(coef)  # row by row: r is sorted
         starts = np.searchsorted(r, np.arange(len(new))).astype(np.int32)
         self.h.addRows(len(new), np.full(len(new), -np.inf), np.ones(len(new)), len(c), starts,
                        (self.first_col + c).astype(np.int32), coef[r, c].astype(float))
         self.subset_rows.extend(new)
-        self.sr_rows.extend(range(self.n_rows, self.n_rows + len(new)))
-        self.n_rows += len(new)
-        self.rhs = np.concatenate([self.rhs, np.ones(len(new))])
+        self.sr_rows.extend(self._appended(len(new)))
         return len(new)
+
+    def _appended(self, count: int) -> range:
+        """The indices of ``count`` rows just added to HiGHS, each with right-hand side 1 in ``rhs``."""
+        rows = range(self.n_rows, self.n_rows + count)
+        self.n_rows += count
+        self.rhs = np.concatenate([self.rhs, np.ones(count)])
+        return rows
 
     def solve(self, deadline: float | None = None) -> tuple[float, np.ndarray, np.ndarray] | None:
         """Solve the LP: ``(value, sortie values, row duals)``, or None when ``deadline`` (a
