@@ -13,10 +13,14 @@ the candidates
 (RNP targets are skipped as anchors: the UGV passes them on its way, so they say little
 about where the UAV lands; ``C_0`` adds the depot). A block from ``r`` lands at a
 candidate of its end cut or back at ``r`` (the UGV waits where it is), and a sortie takes
-off from a candidate or from wherever one landed; repositioning between those is kept
-(precomputed chains, as in the exact split). A block then costs ``O(k^2)`` instead of
-``O(m^2)``: ``O(n L k^2)`` per tour. It is an upper bound on the exact split without UGV
-detours, and equal to it when ``k >= m``. A block's scan stops once the flight through
+off from a candidate, or from where one landed if that RNP is among the ``2k`` nearest the
+cut's anchors (the UGV waited there for a loop and the UAV takes off again beside it); an
+RNP landed at farther away is left only by repositioning to a take-off RNP (precomputed
+chains, as in the exact split). (Letting every landing RNP take off, as this split first
+did, gave each cut about 9.5 take-offs instead of 3.5 candidates on U300G28 and made the
+split 1.4-1.6x slower, for a cost that differed on few of the search's tours.) A block
+then costs ``O(k^2)`` instead of ``O(m^2)``: ``O(n L k^2)`` per tour. It is an upper bound
+on the exact split without UGV detours, and equal to it when ``k >= m``. A block's scan stops once the flight through
 its AOIs alone exceeds the battery; a landing is dropped from the scan once it no longer
 fits (with ``P_wait <= P`` the flight to it only grows with the block), and a landing is
 not priced where its arrival is already at most a lower bound on the block's cost (the
@@ -139,6 +143,10 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
     if n == 0:
         return 0.0, (arrived, departed, from_i, from_r, from_w, moved_from, reach)
     cand, size, is_cand = _candidates(tour, near, is_rnp, target_rnp, depot, m)
+    # Where a sortie may also take off because the UGV already waits there: the 2k RNPs
+    # nearest the cut's anchors (a wider C_i; see the module docstring).
+    parkable = _candidates(tour, nearest_rnps[:, :min(2 * near.shape[1], nearest_rnps.shape[1])], is_rnp,
+                           target_rnp, depot, m)[2]
     block = np.empty(n, dtype=np.int64)
     flown = np.empty(n)
     rnp_at = np.empty(n, dtype=np.int64)
@@ -177,28 +185,37 @@ def granular_table(tour, target_fly, rnp_target_fly, rnp_fly, rnp_drive, on_path
     home = np.empty(n)  # home[t]: the flight from target t to its nearest RNP
     for t in range(n):
         home[t] = rnp_target_fly[nearest_rnps[t, 0], t]
+    # sources[:n_sources]: the take-off RNPs of a layer; sources[n_sources:n_landed]: the
+    # other RNPs landed at, from which a sortie can only reposition to a take-off RNP.
     sources = np.empty(m + 1, dtype=np.int64)
-    listed = np.full(m, -1, dtype=np.int64)  # listed[r] == i: r is a source of layer i
+    listed = np.full(m, -1, dtype=np.int64)  # listed[r] == i: r is in sources at layer i
     for i in range(first_layer, n):
-        # Take-off RNPs: the candidates of cut i and wherever a sortie landed at layer i.
+        # Take-off RNPs: the candidates of cut i and the parkable RNPs where a sortie landed.
         n_sources = 0
         for c in range(size[i]):
             r = cand[i, c]
             listed[r] = i
             sources[n_sources] = r
             n_sources += 1
+        n_landed = n_sources
         if i > 0:
             for r in range(m):
-                if arrived[i, r] < INF and listed[r] != i:
+                if arrived[i, r] < INF and listed[r] != i and parkable[i, r]:
                     listed[r] = i
                     sources[n_sources] = r
                     n_sources += 1
+            n_landed = n_sources
+            for r in range(m):
+                if arrived[i, r] < INF and listed[r] != i:
+                    listed[r] = i
+                    sources[n_landed] = r
+                    n_landed += 1
         if i >= start and i > 0:
             # Optional repositioning from a landing RNP to a take-off RNP.
             for c in range(n_sources):
                 r = sources[c]
                 best, arg = INF, -1
-                for d in range(n_sources):
+                for d in range(n_landed):
                     q = sources[d]
                     v = arrived[i, q] + closure[q, r]
                     if v < best:
