@@ -15,10 +15,11 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from strategies import instances
+from strategies import instances, random_instance
 
 from coroute import UAV, UGV, Instance, Node, Recharge
 from coroute.evaluate import quick_mission_time
+from coroute.tables import energy_limit, recharge_time, sortie_duration, sortie_energy
 from coroute_solvers.toursplit.crossover import ordered_crossover
 from coroute_solvers.toursplit.data import INF, SplitData
 from coroute_solvers.toursplit.localsearch import improve
@@ -79,6 +80,86 @@ def test_granular_split_reusing_a_prefix_equals_a_fresh_split(instance, random, 
     reused = split_table_of(data, second, k, first_difference(first, second), table)
     assert fresh[0] == reused[0]
     assert np.array_equal(rows_of(data, *fresh), rows_of(data, *reused))
+
+
+def granular_reference(data: SplitData, tour, k: int) -> float:
+    """The granular split's rule (``granular.py``'s docstring) as a plain DP over every block and landing.
+
+    ``C_i``: the ``k`` RNPs nearest the last AOI before cut ``i`` and the first after it,
+    the RNPs of the RNP targets at the cut, the depot at cut 0 (every RNP when ``k >= m``);
+    ``P_i`` the same with ``2k``. A block from ``r`` lands in ``C_j`` or back at ``r``; at cut
+    ``i`` a sortie takes off from ``C_i`` or from a landing RNP in ``P_i``, after an optional
+    repositioning chain from any landing RNP.
+    """
+    n, m, rule = len(tour), len(data.rnps), data.rule
+    if n == 0:
+        return 0.0
+
+    def near(i: int, width: int) -> set[int]:
+        if width >= m:
+            return set(range(m))
+        aois = [t for t in tour if not data.is_rnp[t]]
+        before = [t for t in tour[:i] if not data.is_rnp[t]][-1:]
+        after = [t for t in tour[i:] if not data.is_rnp[t]][:1]
+        out = {int(r) for t in before + after for r in data.nearest_rnps[t, :width]} if aois else set()
+        out |= {int(data.target_rnp[tour[p]]) for p in (i - 1, i) if 0 <= p < n and data.is_rnp[tour[p]]}
+        return out | ({data.start} if i == 0 else set())
+
+    def flight(r: int, s: int, block) -> float:
+        stops = [t for t in block if not data.on_path[r, s, t]]
+        if not stops:
+            return data.rnp_fly[r, s]
+        legs = [data.rnp_target_fly[r, stops[0]]] + [data.target_fly[a, b] for a, b in zip(stops, stops[1:])]
+        return sum(legs) + data.rnp_target_fly[s, stops[-1]]
+
+    arrived = [dict() for _ in range(n + 1)]
+    for i in range(n):
+        if i == 0:
+            takeoffs = [(data.start, 0.0, True)] + [(r, data.first_reach[r], False) for r in near(0, k)]
+        else:
+            landed = arrived[i]
+            sources = near(i, k) | (set(landed) & near(i, 2 * k))
+            takeoffs = [(r, min((a + data.hop_closure[q, r] for q, a in landed.items()), default=INF), False)
+                        for r in sorted(sources)]
+        for r, base, first in takeoffs:
+            if base >= INF:
+                continue
+            for j in range(i + 1, n + 1):
+                for s in near(j, k) | {r}:
+                    fly, drive = flight(r, s, tour[i:j]), data.rnp_drive[r, s]
+                    energy = sortie_energy(rule, fly, drive)
+                    if energy <= energy_limit(rule, first):
+                        cost = base + sortie_duration(fly, drive) + recharge_time(rule, energy, first)
+                        arrived[j][s] = min(arrived[j].get(s, INF), cost)
+    return min(arrived[n].values(), default=INF)
+
+
+@KERNEL_SETTINGS
+@given(instances(max_aoi=7, max_rnp=7, max_road=2), st.randoms(use_true_random=False), st.integers(1, 2))
+def test_granular_split_is_its_rule(instance, random, k):
+    data = SplitData.of(instance)
+    tour = np.array(random.sample(range(data.n_targets), data.n_targets), dtype=np.int64)
+    cost, _ = split_table_of(data, tour, k)
+    reference = granular_reference(data, tour, k)
+    if reference >= INF:
+        assert cost >= INF
+    else:
+        assert cost == pytest.approx(reference, rel=1e-9)
+
+
+def test_granular_split_is_its_rule_with_many_rnps_per_anchor():
+    # Seven RNPs and k = 1 (2k = 2): many landing RNPs are not take-offs, and only
+    # repositioning leaves them (a kernel that dropped those chains differs on 5 of these).
+    for seed in range(50):
+        for hover in (False, True):
+            instance = random_instance(seed=seed, n_aoi=8, n_rnp=7, n_road=2, hover=hover)
+            data = SplitData.of(instance)
+            tour = np.random.default_rng(seed).permutation(data.n_targets)
+            cost, _ = split_table_of(data, tour, 1)
+            reference = granular_reference(data, tour, 1)
+            assert (cost >= INF) == (reference >= INF), (seed, hover)
+            if reference < INF:
+                assert cost == pytest.approx(reference, rel=1e-9), (seed, hover)
 
 
 # ---------------------------------------------------------------- the local search
