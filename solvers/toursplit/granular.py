@@ -17,11 +17,11 @@ off from a candidate, or from where one landed if that RNP is among the ``2k`` n
 cut's anchors (the UGV waited there for a loop and the UAV takes off again beside it); an
 RNP landed at farther away is left only by repositioning to a take-off RNP (precomputed
 chains, as in the exact split). (Letting every landing RNP take off, as this split first
-did, gave each cut about 9.5 take-offs instead of 3.5 candidates on U300G28 and made the
-split 1.4-1.6x slower, for a cost that differed on few of the search's tours.) A block
-then costs ``O(k^2)`` instead of ``O(m^2)``: ``O(n L k^2)`` per tour. It is an upper bound
-on the exact split without UGV detours, and equal to it when ``k >= m``. A block's scan stops once the flight through
-its AOIs alone exceeds the battery; a landing is dropped from the scan once it no longer
+did, makes the search about 1.3x slower on U300G28; ``docs/toursplit.md`` has the
+measurements.) A block then costs ``O(k^2)``
+instead of ``O(m^2)``: ``O(n L k^2)`` per tour. It is an upper bound on the exact split
+without UGV detours, and equal to it when ``k >= m``. A block's scan stops once the flight
+through its AOIs alone exceeds the battery; a landing is dropped from the scan once it no longer
 fits (with ``P_wait <= P`` the flight to it only grows with the block), and a landing is
 not priced where its arrival is already at most a lower bound on the block's cost (the
 flight through its AOIs and from the last one to its nearest RNP, with no wait): such a
