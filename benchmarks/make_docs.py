@@ -29,8 +29,8 @@ RUNS: dict[str, tuple[str, str]] = {
     "paper-30s": (
         "Every registered solver on the first 10 instances of U15G5 and U45G15 with a 30 s wall-clock "
         "limit per run (greedy and maini finish long before it; exact reports its bound when the limit "
-        "stops it). The DRL solvers (shipped checkpoint `paper-U15G5`, also used for U45G15) were added "
-        "to the folder in a later session, which resumed it and ran only their rows.",
+        "stops it). The DRL rows were rerun (their rows removed, the folder resumed with `--workers 1`) "
+        "when the shipped checkpoints changed: their defaults, `paper-U15G5` on U15G5 and `paper-U30G10` on U45G15.",
         "coroute bench instances/paper/U15G5 instances/paper/U45G15 --first 10 "
         "--solvers greedy,maini,toursplit,ortools,exact,drl-greedy,drl-sample --time-limit 30 --workers 2 "
         "--out benchmarks/results/paper-30s",
@@ -43,7 +43,8 @@ RUNS: dict[str, tuple[str, str]] = {
     ),
     "paper-1000it": (
         "The deterministic solvers on the first 10 instances of every paper size, toursplit on a "
-        "1000-iteration budget (reproducible on any machine).",
+        "1000-iteration budget (reproducible on any machine; toursplit's rows rerun the same way when its "
+        "granular split changed).",
         "coroute bench instances/paper/U15G5 instances/paper/U30G10 instances/paper/U45G15 "
         "instances/paper/U60G20 instances/paper/U75G25 --first 10 --solvers greedy,maini,toursplit "
         "--iterations 1000 --workers 2 --out benchmarks/results/paper-1000it",

@@ -9,5 +9,5 @@ sorties:
   - {start: R16, visits: [A13], end: R16, ugv_route: [R16, R17, R16]}
   - {start: R16, visits: [A5, A8, A12, A9], end: R22, ugv_route: [R16, N15, N14, N13, N12, N11, N10, N9, N8, N7, N0, N18, N19, N20, N21, R22]}
   - {start: R22, visits: [A7, A6, A1, A4], end: R6, ugv_route: [R22, N21, N20, N19, N18, N0, N1, N2, N3, N4, N5, R6]}
-  - {start: R6, visits: [A0], end: R6, ugv_route: [R6]}
   - {start: R6, visits: [A2], end: R6, ugv_route: [R6]}
+  - {start: R6, visits: [A0], end: R6, ugv_route: [R6]}

@@ -2,18 +2,17 @@ coroute: 1
 mission: U75G25-0009
 solver: toursplit
 seed: 0
-mission_time_s: 24319.50279199901
+mission_time_s: 25250.300753448933
 sorties:
-  - {start: R17, visits: [A9, A34, A41, A4, A49, A36, A71], end: R14, ugv_route: [R17, N16, R15, R14]}
-  - {start: R14, visits: [A2], end: R15, ugv_route: [R14, R15]}
-  - {start: R15, visits: [A69, A66, A60, A57, A45], end: R17, ugv_route: [R15, N16, R17]}
-  - {start: R17, visits: [A56, A17, A67, A22, A26], end: R11, ugv_route: [R17, N16, R15, R14, R13, N12, R11]}
-  - {start: R11, visits: [A14, A72, A11, A61, A38, A20, A35], end: R27, ugv_route: [R11, R10, R9, R8, R7, R0, R18, R19, R20, R21, R22, R23, R24, R25, R26, R27]}
-  - {start: R27, visits: [A27, A58, A63, A53, A6], end: R27, ugv_route: [R27]}
-  - {start: R27, visits: [A50, A19, A47], end: R26, ugv_route: [R27, R26]}
-  - {start: R26, visits: [A68, A39, A55, A8, A23, A42, A43, A62, A59, A37, A32, A64, A18], end: R20, ugv_route: [R26, R25, R24, R23, R22, R21, R20]}
-  - {start: R20, visits: [A65, A5, A10, A46, A15], end: R2, ugv_route: [R20, R19, R18, R0, R1, R2]}
-  - {start: R2, visits: [A48, A1, A31, A21, A3, A29, A51, A24], end: R6, ugv_route: [R2, N3, R4, R5, R6]}
-  - {start: R6, visits: [A52, A40, A44, A13, A74], end: R6, ugv_route: [R6]}
-  - {start: R6, visits: [A33, A30, A16, A12, A73], end: R6, ugv_route: [R6]}
-  - {start: R6, visits: [A54, A70, A7, A0, A28, A25], end: R4, ugv_route: [R6, R5, R4]}
+  - {start: R17, visits: [A56, A45, A57, A60, A2], end: R14, ugv_route: [R17, N16, R15, R14]}
+  - {start: R14, visits: [A0, A70], end: R5, ugv_route: [R14, R13, N12, R11, R10, R9, R8, R7, R0, R1, R2, N3, R4, R5]}
+  - {start: R5, visits: [A54, A28, A25, A71, A36, A49, A4, A41, A34], end: R14, ugv_route: [R5, R4, N3, R2, R1, R0, R7, R8, R9, R10, R11, N12, R13, R14]}
+  - {start: R14, visits: [A26, A22, A67, A17, A9], end: R17, ugv_route: [R14, R15, N16, R17]}
+  - {start: R17, visits: [A69, A66, A61, A38, A20, A35, A11], end: R11, ugv_route: [R17, N16, R15, R14, R13, N12, R11]}
+  - {start: R11, visits: [A72, A14], end: R1, ugv_route: [R11, R10, R9, R8, R7, R0, R1]}
+  - {start: R1, visits: [A15, A24, A73, A12, A16, A33], end: R6, ugv_route: [R1, R2, N3, R4, R5, R6]}
+  - {start: R6, visits: [A52, A40, A7, A44, A13, A74, A30], end: R6, ugv_route: [R6]}
+  - {start: R6, visits: [A51, A29, A3, A21, A31, A1, A48, A46], end: R19, ugv_route: [R6, R5, R4, N3, R2, R1, R0, R18, R19]}
+  - {start: R19, visits: [A65, A10, A5, A32, A37, A59, A62, A43, A42, A23, A39, A68], end: R26, ugv_route: [R19, R20, R21, R22, R23, R24, R25, R26, R27, R26]}
+  - {start: R26, visits: [A47, A58, A63, A53, A6, A27], end: R27, ugv_route: [R26, R27]}
+  - {start: R27, visits: [A50, A19, A8, A55, A64, A18], end: R21, ugv_route: [R27, R26, R25, R24, R23, R22, R21]}

@@ -2,12 +2,12 @@ coroute: 1
 mission: U15G5-0006
 solver: drl-sample
 seed: 0
-mission_time_s: 15680.143408027065
+mission_time_s: 14883.414242997711
 sorties:
-  - {start: R11, visits: [A4, A2], end: R27, ugv_route: [R11, N10, N9, N8, N7, N0, N18, N19, N20, N21, N22, N23, N24, N25, N26, R27]}
-  - {start: R27, visits: [A9, A13, A7], end: R14, ugv_route: [R27, N26, N25, N24, N23, N22, N21, N20, N19, N18, N0, N7, N8, N9, N10, R11, N12, N13, R14]}
-  - {start: R14, visits: [A1], end: R17, ugv_route: [R14, N15, N16, R17]}
-  - {start: R17, visits: [A10, A0, A3], end: R11, ugv_route: [R17, N16, N15, R14, N13, N12, R11]}
-  - {start: R11, visits: [A8, A5, A6], end: R6, ugv_route: [R11, N10, N9, N8, N7, N0, N1, N2, N3, N4, N5, R6]}
-  - {start: R6, visits: [A11, A12], end: R6, ugv_route: [R6]}
+  - {start: R11, visits: [A7, A0, A10], end: R17, ugv_route: [R11, N12, N13, R14, N15, N16, R17]}
+  - {start: R17, visits: [A1], end: R17, ugv_route: [R17]}
+  - {start: R17, visits: [A13, A9], end: R11, ugv_route: [R17, N16, N15, R14, N13, N12, R11]}
+  - {start: R11, visits: [A3, A8, A5], end: R6, ugv_route: [R11, N10, N9, N8, N7, N0, N1, N2, N3, N4, N5, R6]}
+  - {start: R6, visits: [A11, A12, A6], end: R6, ugv_route: [R6]}
   - {start: R6, visits: [A14], end: R6, ugv_route: [R6]}
+  - {start: R6, visits: [A2, A4], end: R27, ugv_route: [R6, N5, N4, N3, N2, N1, N0, N18, N19, N20, N21, N22, N23, N24, N25, N26, R27]}

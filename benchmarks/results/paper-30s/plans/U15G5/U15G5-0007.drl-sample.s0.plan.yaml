@@ -2,12 +2,11 @@ coroute: 1
 mission: U15G5-0007
 solver: drl-sample
 seed: 0
-mission_time_s: 14779.933751772774
+mission_time_s: 12070.4362252694
 sorties:
-  - {start: R6, visits: [A12], end: R27, ugv_route: [R6, N5, N4, N3, N2, N1, N0, N18, N19, N20, N21, N22, N23, R24, N25, N26, R27]}
-  - {start: R27, visits: [A2, A14], end: R27, ugv_route: [R27]}
-  - {start: R27, visits: [A13], end: R27, ugv_route: [R27]}
-  - {start: R27, visits: [A3, A9, A11], end: R17, ugv_route: [R27, N26, N25, R24, N23, N22, N21, N20, N19, N18, N0, N7, N8, N9, N10, N11, N12, N13, N14, N15, R16, R17]}
-  - {start: R17, visits: [A4, A0], end: R16, ugv_route: [R17, R16]}
-  - {start: R16, visits: [A5, A7, A10, A8, A6], end: R6, ugv_route: [R16, N15, N14, N13, N12, N11, N10, N9, N8, N7, N0, N1, N2, N3, N4, N5, R6]}
   - {start: R6, visits: [A1], end: R6, ugv_route: [R6]}
+  - {start: R6, visits: [A6, A10, A8, A7, A5, A11], end: R16, ugv_route: [R6, N5, N4, N3, N2, N1, N0, N7, N8, N9, N10, N11, N12, N13, N14, N15, R16]}
+  - {start: R16, visits: [A9, A4, A0], end: R17, ugv_route: [R16, R17]}
+  - {start: R17, visits: [A3], end: R27, ugv_route: [R17, R16, N15, N14, N13, N12, N11, N10, N9, N8, N7, N0, N18, N19, N20, N21, N22, N23, R24, N25, N26, R27]}
+  - {start: R27, visits: [A2, A14, A12], end: R27, ugv_route: [R27]}
+  - {start: R27, visits: [A13], end: R27, ugv_route: [R27]}
