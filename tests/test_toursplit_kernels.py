@@ -41,18 +41,21 @@ def improved(data: SplitData, tour, seed: int, odds: MoveOdds = DEFAULT_ODDS, ma
                    rule=data.rule_array)
 
 
+def assert_same_cost(got: float, expected: float, label=None) -> None:
+    """Both infeasible (``INF``), or equal to rounding."""
+    if expected >= INF:
+        assert got >= INF, label
+    else:
+        assert got == pytest.approx(expected, rel=1e-9), label
+
+
 # ---------------------------------------------------------------- the granular split
 @KERNEL_SETTINGS
 @given(instances(max_aoi=8, max_rnp=5, max_road=2), st.randoms(use_true_random=False))
 def test_granular_split_with_every_rnp_is_the_exact_split(instance, random):
     data = SplitData.of(instance)
     tour = np.array(random.sample(range(data.n_targets), data.n_targets), dtype=np.int64)
-    exact = tour_cost(data, tour, detours=False)
-    granular, _ = split_table_of(data, tour, len(data.rnps))
-    if exact >= INF:
-        assert granular >= INF
-    else:
-        assert granular == pytest.approx(exact, rel=1e-9)
+    assert_same_cost(split_table_of(data, tour, len(data.rnps))[0], tour_cost(data, tour, detours=False))
 
 
 @KERNEL_SETTINGS
@@ -139,12 +142,7 @@ def granular_reference(data: SplitData, tour, k: int) -> float:
 def test_granular_split_is_its_rule(instance, random, k):
     data = SplitData.of(instance)
     tour = np.array(random.sample(range(data.n_targets), data.n_targets), dtype=np.int64)
-    cost, _ = split_table_of(data, tour, k)
-    reference = granular_reference(data, tour, k)
-    if reference >= INF:
-        assert cost >= INF
-    else:
-        assert cost == pytest.approx(reference, rel=1e-9)
+    assert_same_cost(split_table_of(data, tour, k)[0], granular_reference(data, tour, k))
 
 
 def test_granular_split_is_its_rule_with_many_rnps_per_anchor():
@@ -155,11 +153,7 @@ def test_granular_split_is_its_rule_with_many_rnps_per_anchor():
             instance = random_instance(seed=seed, n_aoi=8, n_rnp=7, n_road=2, hover=hover)
             data = SplitData.of(instance)
             tour = np.random.default_rng(seed).permutation(data.n_targets)
-            cost, _ = split_table_of(data, tour, 1)
-            reference = granular_reference(data, tour, 1)
-            assert (cost >= INF) == (reference >= INF), (seed, hover)
-            if reference < INF:
-                assert cost == pytest.approx(reference, rel=1e-9), (seed, hover)
+            assert_same_cost(split_table_of(data, tour, 1)[0], granular_reference(data, tour, 1), (seed, hover))
 
 
 # ---------------------------------------------------------------- the local search
