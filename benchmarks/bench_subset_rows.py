@@ -17,9 +17,8 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from pathlib import Path
 
-from _common import write_atomic
+from _common import ROOT, write_atomic
 
 from coroute.bench.best_known import read_best_known
 from coroute.generate import paper
@@ -29,8 +28,6 @@ from coroute_solvers.exact.incumbent import greedy_plan
 from coroute_solvers.exact.labelling import FlightLabelling
 from coroute_solvers.exact.pricing import SUBSET_ROWS
 from coroute_solvers.exact.walks import ParetoWalks
-
-ROOT = Path(__file__).resolve().parent.parent
 
 
 def _bound(instance, subset_rows: int, time_limit: float):

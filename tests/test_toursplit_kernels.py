@@ -101,10 +101,9 @@ def granular_reference(data: SplitData, tour, k: int) -> float:
     def near(i: int, width: int) -> set[int]:
         if width >= m:
             return set(range(m))
-        aois = [t for t in tour if not data.is_rnp[t]]
         before = [t for t in tour[:i] if not data.is_rnp[t]][-1:]
         after = [t for t in tour[i:] if not data.is_rnp[t]][:1]
-        out = {int(r) for t in before + after for r in data.nearest_rnps[t, :width]} if aois else set()
+        out = {int(r) for t in before + after for r in data.nearest_rnps[t, :width]}
         out |= {int(data.target_rnp[tour[p]]) for p in (i - 1, i) if 0 <= p < n and data.is_rnp[tour[p]]}
         return out | ({data.start} if i == 0 else set())
 
