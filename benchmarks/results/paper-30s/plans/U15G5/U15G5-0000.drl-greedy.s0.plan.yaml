@@ -10,5 +10,5 @@ sorties:
   - {start: R17, visits: [A13], end: R17, ugv_route: [R17]}
   - {start: R17, visits: [A5, A8, A12, A4], end: R6, ugv_route: [R17, R16, N15, N14, N13, N12, N11, N10, N9, N8, N7, N0, N1, N2, N3, N4, N5, R6]}
   - {start: R6, visits: [A2], end: R6, ugv_route: [R6]}
-  - {start: R6, visits: [A0], end: R6, ugv_route: [R6]}
   - {start: R6, visits: [A1], end: R6, ugv_route: [R6]}
+  - {start: R6, visits: [A0], end: R6, ugv_route: [R6]}
