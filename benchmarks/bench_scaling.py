@@ -20,6 +20,9 @@ run, so that timed jobs sharing the machine take turns run by run)::
     # one run per instance at the longest budget, the shorter budgets read off its trace
     nice -n 5 python benchmarks/bench_scaling.py --first 2 --first-64 2 --one-run [--lock FILE]
 
+    # a setting other than the default (the label names it: toursplit@<commit>[history=50])
+    python benchmarks/bench_scaling.py --sizes U150G28 --first 10 --first-64 10 --one-run --param history=50
+
     # the summary alone
     python benchmarks/bench_scaling.py --summary-only
 
@@ -45,6 +48,8 @@ import time
 from collections import defaultdict
 from pathlib import Path
 from statistics import mean
+
+import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import ROOT, finite_float, load_instance, locked, machine_tag, read_csv, write_atomic, write_csv  # noqa: E402
@@ -74,7 +79,7 @@ def commit() -> str:
 
 
 def run(label: str, sizes, budgets, first: int, first_long: int, seed: int, csv: Path, lock: Path | None,
-        one_run: bool = False) -> None:
+        one_run: bool = False, params: dict | None = None) -> None:
     from coroute.solver import TimeLimit
     from coroute_solvers.toursplit import solve
 
@@ -97,7 +102,7 @@ def run(label: str, sizes, budgets, first: int, first_long: int, seed: int, csv:
             with locked(lock):
                 load1 = os.getloadavg()[0]
                 started = time.perf_counter()
-                result = solve(instance, seed=seed, stop=TimeLimit(longest))
+                result = solve(instance, seed=seed, stop=TimeLimit(longest), **(params or {}))
                 runtime = time.perf_counter() - started
             iterations = int(result.info.get("iterations", 0))
             rate = iterations / max(result.runtime_s, 1e-9)
@@ -206,13 +211,21 @@ def main(argv=None) -> None:
     parser.add_argument("--lock", type=Path, help="a lock file shared with other timed jobs: one run at a time")
     parser.add_argument("--one-run", action="store_true",
                         help="run each instance once, at the longest budget, and read the shorter ones off its trace")
+    parser.add_argument("--param", action="append", metavar="KEY=VALUE",
+                        help="a toursplit parameter (repeatable; a YAML scalar value), named in the default label")
     parser.add_argument("--summary-only", action="store_true")
     args = parser.parse_args(argv)
+    params = {}
+    for pair in args.param or []:
+        key, sep, value = pair.partition("=")
+        if not sep or not key.strip():
+            parser.error(f"--param expects KEY=VALUE (got {pair!r})")
+        params[key.strip()] = yaml.safe_load(value)
     command = "python benchmarks/bench_scaling.py " + " ".join(argv if argv is not None else sys.argv[1:])
     if not args.summary_only:
-        label = args.label or f"toursplit@{commit()}"
+        label = args.label or f"toursplit@{commit()}" + "".join(f"[{k}={v}]" for k, v in params.items())
         run(label, args.sizes.split(","), [float(b) for b in args.budgets.split(",")], args.first, args.first_64,
-            args.seed, args.out, args.lock, args.one_run)
+            args.seed, args.out, args.lock, args.one_run, params)
     text = summary(command, args.out)
     write_atomic(args.out.with_suffix(".md"), text)
     print(text)
