@@ -49,8 +49,6 @@ from collections import defaultdict
 from pathlib import Path
 from statistics import mean
 
-import yaml
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import ROOT, finite_float, load_instance, locked, machine_tag, read_csv, write_atomic, write_csv  # noqa: E402
 from bench_toursplit import references, warm_up  # noqa: E402
@@ -215,12 +213,12 @@ def main(argv=None) -> None:
                         help="a toursplit parameter (repeatable; a YAML scalar value), named in the default label")
     parser.add_argument("--summary-only", action="store_true")
     args = parser.parse_args(argv)
-    params = {}
-    for pair in args.param or []:
-        key, sep, value = pair.partition("=")
-        if not sep or not key.strip():
-            parser.error(f"--param expects KEY=VALUE (got {pair!r})")
-        params[key.strip()] = yaml.safe_load(value)
+    from coroute.cli import UserError, _params  # the CLI's own --param parsing, shared with solve and bench
+
+    try:
+        params = _params(args.param)
+    except UserError as exc:
+        parser.error(str(exc))
     command = "python benchmarks/bench_scaling.py " + " ".join(argv if argv is not None else sys.argv[1:])
     if not args.summary_only:
         label = args.label or f"toursplit@{commit()}" + "".join(f"[{k}={v}]" for k, v in params.items())
